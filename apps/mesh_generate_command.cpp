@@ -7,10 +7,13 @@
 //
 // Parameters that do not belong to KIND are rejected. --lid SIZE adds lid panels of that size on
 // the interior waterplane (meshes/lid.hpp).
+#include <algorithm>
 #include <iostream>
 #include <map>
-#include <set>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
@@ -37,115 +40,96 @@ struct GenerateArguments {
   std::map<std::string, double> dimensions;
 };
 
-// The dimension options each kind takes.
-const std::map<GeneratorKind, std::set<std::string>>& allowed_dimensions() {
-  static const std::map<GeneratorKind, std::set<std::string>> allowed{
-      {GeneratorKind::Hemisphere, {"radius"}},
-      {GeneratorKind::Cylinder, {"radius", "draft"}},
-      {GeneratorKind::Barge, {"length", "beam", "draft"}},
-      {GeneratorKind::Wigley, {"length", "beam", "draft"}},
-      {GeneratorKind::Tanker, {"length", "beam", "draft", "cb", "bilge-radius", "bow-length",
-                               "stern-length", "stern-fullness"}},
-      {GeneratorKind::EssoOsaka, {}},
-  };
-  return allowed;
-}
-
 struct Generated {
   meshes::Mesh mesh;
   nlohmann::json parameters;
 };
 
-Generated generate(GeneratorKind kind, const GenerateArguments& args) {
-  auto set = [&](const char* name, double& field) {
-    const auto found = args.dimensions.find(name);
-    if (found != args.dimensions.end()) field = found->second;
-  };
-  Generated out;
-  switch (kind) {
-    case GeneratorKind::Hemisphere: {
-      meshes::HemisphereOptions o;
-      set("radius", o.radius);
-      o.panels = args.panels ? args.panels : o.panels;
-      o.half = args.half;
-      out.mesh = meshes::generate_hemisphere(o);
-      out.parameters = {{"radius", o.radius}};
-      break;
-    }
-    case GeneratorKind::Cylinder: {
-      meshes::CylinderOptions o;
-      set("radius", o.radius);
-      set("draft", o.draft);
-      o.panels = args.panels ? args.panels : o.panels;
-      o.half = args.half;
-      out.mesh = meshes::generate_cylinder(o);
-      out.parameters = {{"radius", o.radius}, {"draft", o.draft}};
-      break;
-    }
-    case GeneratorKind::Barge: {
-      meshes::BargeOptions o;
-      set("length", o.length);
-      set("beam", o.beam);
-      set("draft", o.draft);
-      o.panels = args.panels ? args.panels : o.panels;
-      o.half = args.half;
-      out.mesh = meshes::generate_barge(o);
-      out.parameters = {{"length", o.length}, {"beam", o.beam}, {"draft", o.draft}};
-      break;
-    }
-    case GeneratorKind::Wigley: {
-      meshes::WigleyOptions o;
-      set("length", o.length);
-      set("beam", o.beam);
-      set("draft", o.draft);
-      o.panels = args.panels ? args.panels : o.panels;
-      o.half = args.half;
-      out.mesh = meshes::generate_wigley(o);
-      out.parameters = {{"length", o.length}, {"beam", o.beam}, {"draft", o.draft}};
-      break;
-    }
-    case GeneratorKind::Tanker: {
-      meshes::TankerOptions o;
-      set("length", o.length);
-      set("beam", o.beam);
-      set("draft", o.draft);
-      set("cb", o.block_coefficient);
-      set("bilge-radius", o.bilge_radius);
-      set("bow-length", o.bow_length);
-      set("stern-length", o.stern_length);
-      set("stern-fullness", o.stern_fullness);
-      o.panels = args.panels ? args.panels : o.panels;
-      o.half = args.half;
-      out.mesh = meshes::generate_tanker(o);
-      out.parameters = {{"length", o.length}, {"beam", o.beam}, {"draft", o.draft},
-                        {"cb", o.block_coefficient}, {"bilge_radius", o.bilge_radius},
-                        {"bow_length", o.bow_length}, {"stern_length", o.stern_length},
-                        {"stern_fullness", o.stern_fullness},
-                        {"bow_exponent", meshes::tanker_bow_exponent(o)}};
-      break;
-    }
-    case GeneratorKind::EssoOsaka: {
-      const meshes::EssoOsakaModel model = meshes::esso_osaka(args.panels ? args.panels : 6748, args.half);
-      out.mesh = model.mesh;
-      out.parameters = {{"length", model.hull.length}, {"beam", model.hull.beam},
-                        {"draft", model.hull.draft}, {"cb", model.hull.block_coefficient},
-                        {"bilge_radius", model.hull.bilge_radius}, {"rho", model.rho},
-                        {"mass", model.mass.mass}};
-      break;
-    }
+// A dimension option of a generator: its name on the command line and the member it sets.
+template <typename Options>
+using Dimension = std::pair<const char*, double Options::*>;
+
+const Dimension<meshes::HemisphereOptions> kHemisphere[] = {{"radius", &meshes::HemisphereOptions::radius}};
+const Dimension<meshes::CylinderOptions> kCylinder[] = {{"radius", &meshes::CylinderOptions::radius},
+                                                        {"draft", &meshes::CylinderOptions::draft}};
+const Dimension<meshes::BargeOptions> kBarge[] = {{"length", &meshes::BargeOptions::length},
+                                                  {"beam", &meshes::BargeOptions::beam},
+                                                  {"draft", &meshes::BargeOptions::draft}};
+const Dimension<meshes::WigleyOptions> kWigley[] = {{"length", &meshes::WigleyOptions::length},
+                                                    {"beam", &meshes::WigleyOptions::beam},
+                                                    {"draft", &meshes::WigleyOptions::draft}};
+const Dimension<meshes::TankerOptions> kTanker[] = {
+    {"length", &meshes::TankerOptions::length},
+    {"beam", &meshes::TankerOptions::beam},
+    {"draft", &meshes::TankerOptions::draft},
+    {"cb", &meshes::TankerOptions::block_coefficient},
+    {"bilge-radius", &meshes::TankerOptions::bilge_radius},
+    {"bow-length", &meshes::TankerOptions::bow_length},
+    {"stern-length", &meshes::TankerOptions::stern_length},
+    {"stern-fullness", &meshes::TankerOptions::stern_fullness}};
+
+// Rejects a dimension given on the command line that is not one of `names`.
+void require_dimensions_of(const GenerateArguments& args, const std::vector<std::string_view>& names) {
+  for (const auto& [given, value] : args.dimensions) {
+    if (std::find(names.begin(), names.end(), given) == names.end())
+      throw InputError("", 0, "--" + given, "does not apply to " + args.kind);
+  }
+}
+
+// The generator's defaults, then the dimensions given, the panel target and --half.
+template <typename Options, std::size_t N>
+Options options_from(const GenerateArguments& args, const Dimension<Options> (&dimensions)[N]) {
+  std::vector<std::string_view> names;
+  for (const auto& dimension : dimensions) names.push_back(dimension.first);
+  require_dimensions_of(args, names);
+  Options o;
+  for (const auto& [name, member] : dimensions) {
+    if (const auto found = args.dimensions.find(name); found != args.dimensions.end()) o.*member = found->second;
+  }
+  if (args.panels) o.panels = args.panels;
+  o.half = args.half;
+  return o;
+}
+
+// The body and the dimensions it was made with, named as in JSON ("bilge_radius" of --bilge-radius).
+template <typename Options, std::size_t N>
+Generated generate_body(const GenerateArguments& args, const Dimension<Options> (&dimensions)[N],
+                        meshes::Mesh (*make)(const Options&)) {
+  const Options o = options_from(args, dimensions);
+  Generated out{make(o), nlohmann::json::object()};
+  for (const auto& [name, member] : dimensions) {
+    std::string key(name);
+    std::replace(key.begin(), key.end(), '-', '_');
+    out.parameters[key] = o.*member;
   }
   return out;
 }
 
-void run_generate(const GenerateArguments& args) {
-  const GeneratorKind kind = meshes::generator_kind_from_string(args.kind);
-  const std::set<std::string>& allowed = allowed_dimensions().at(kind);
-  for (const auto& [name, value] : args.dimensions) {
-    if (!allowed.count(name)) {
-      throw InputError("", 0, "--" + name, "does not apply to " + args.kind);
+Generated generate(GeneratorKind kind, const GenerateArguments& args) {
+  switch (kind) {
+    case GeneratorKind::Hemisphere: return generate_body(args, kHemisphere, &meshes::generate_hemisphere);
+    case GeneratorKind::Cylinder: return generate_body(args, kCylinder, &meshes::generate_cylinder);
+    case GeneratorKind::Barge: return generate_body(args, kBarge, &meshes::generate_barge);
+    case GeneratorKind::Wigley: return generate_body(args, kWigley, &meshes::generate_wigley);
+    case GeneratorKind::Tanker: {
+      Generated out = generate_body(args, kTanker, &meshes::generate_tanker);
+      out.parameters["bow_exponent"] = meshes::tanker_bow_exponent(options_from(args, kTanker));
+      return out;
+    }
+    case GeneratorKind::EssoOsaka: {
+      require_dimensions_of(args, {});
+      const meshes::EssoOsakaModel model = meshes::esso_osaka(args.panels ? args.panels : 6748, args.half);
+      return {model.mesh,
+              {{"length", model.hull.length}, {"beam", model.hull.beam}, {"draft", model.hull.draft},
+               {"cb", model.hull.block_coefficient}, {"bilge_radius", model.hull.bilge_radius},
+               {"rho", model.rho}, {"mass", model.mass.mass}}};
     }
   }
-  Generated generated = generate(kind, args);
+  throw InputError("", 0, "kind", "unknown generator");
+}
+
+void run_generate(const GenerateArguments& args) {
+  Generated generated = generate(meshes::generator_kind_from_string(args.kind), args);
   if (args.lid_size > 0.0) generated.mesh = meshes::add_lid(generated.mesh, {args.lid_size});
   meshes::write_mesh(generated.mesh, args.output);
 

@@ -1,13 +1,16 @@
 // `hydrobem rao-from-records EXPERIMENT/ [-o DIR] [--calibration SIM.toml] [--gauge NAME]
-// [--heading DEG] [--heading-range DEG] [--segment N] [--peaks N] [--json] [--quiet]`: RAOs
-// estimated from the runs' records, by the seed's 10-peak DFT ratio and by the pooled
-// cross-spectral H1 with coherence and confidence intervals, tabled and plotted against the
-// model's computed RAOs over a heading range (experiments/records_rao_workflow.hpp).
+// [--heading DEG] [--heading-range DEG] [--segment N] [--peaks N] [--band-edges F0,F1,...]
+// [--json] [--quiet]`: RAOs estimated from the runs' records, by the seed's 10-peak DFT ratio and
+// by the pooled cross-spectral H1 with coherence and confidence intervals, tabled and plotted
+// against the model's computed RAOs over a heading range (the seed's Figures 12-13), and the
+// amplitude spectra of the gauge and the motions of every run in frequency bands (Hz; default
+// the seed's 0-1.5 and 1.5-5 Hz: its Figures 9-11) (experiments/records_rao_workflow.hpp).
 //
 //   hydrobem rao-from-records my-experiment/ --heading-range 10
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
@@ -27,6 +30,7 @@ struct RaoFromRecordsArguments {
   double heading_range = 10.0;
   int segment = 0;
   int peaks = 10;
+  std::vector<double> band_edges{0.0, 1.5, 5.0};
   bool quiet = false;
   bool json = false;
 };
@@ -45,7 +49,14 @@ void run_rao_from_records(const RaoFromRecordsArguments& args) {
   options.peaks.peak_count = args.peaks;
   const experiments::RecordsRaoOutcome outcome = experiments::estimate_raos_from_records(ship, experiment, options);
   const std::filesystem::path folder = args.output.empty() ? experiment.folder / "results" : std::filesystem::path(args.output);
-  const std::vector<std::filesystem::path> files = experiments::write_records_raos(outcome, folder);
+  std::vector<std::filesystem::path> files = experiments::write_records_raos(outcome, folder);
+  experiments::AmplitudeSpectraOptions spectra_options;
+  spectra_options.gauge = options.gauge;
+  spectra_options.modes = options.modes;
+  spectra_options.bands.clear();
+  for (std::size_t i = 1; i < args.band_edges.size(); ++i) spectra_options.bands.push_back({args.band_edges[i - 1], args.band_edges[i]});
+  const auto spectra = experiments::amplitude_spectra(experiment, spectra_options);
+  for (const auto& f : experiments::write_amplitude_spectra(spectra, spectra_options.bands, folder)) files.push_back(f);
 
   for (const auto& w : experiment.warnings) print_warning(w);
   if (args.json) {
@@ -83,6 +94,9 @@ void add_rao_from_records_command(CLI::App& app) {
   cmd->add_option("--heading-range", args.heading_range, "Computed RAOs at heading -+ this (deg), every 5 deg")->check(CLI::NonNegativeNumber);
   cmd->add_option("--segment", args.segment, "Welch segment length (samples; 0 = 2/9 of the shortest run)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--peaks", args.peaks, "Number of DFT peaks per run for the seed's estimator")->check(CLI::PositiveNumber);
+  cmd->add_option("--band-edges", args.band_edges, "Edges (Hz) of the amplitude spectra's panels, ascending (default 0,1.5,5)")
+      ->delimiter(',')
+      ->expected(2, 64);
   cmd->add_flag("--quiet", args.quiet, "Print nothing but warnings and errors");
   cmd->add_flag("--json", args.json, "Print one JSON summary on stdout");
   cmd->callback([] { run_rao_from_records(args); });

@@ -1,14 +1,18 @@
 // `hydrobem replay EXPERIMENT/ [-o DIR] [--calibration SIM.toml] [--method time|frequency]
-// [--gauge NAME] [--heading DEG] [--heading-spread DEG] [--json] [--quiet]`: every run replayed
-// from its gauge record and compared with the measured motions (experiments/replay_workflow.hpp).
-// The model is the experiment's ship, or the one of a simulation file (e.g. the one
-// `hydrobem calibrate` writes). Writes misfit.csv and per run a CSV and an SVG into DIR
-// (default EXPERIMENT/results).
+// [--gauge NAME] [--heading DEG] [--heading-spread DEG] [--band-edges F0,F1,...] [--json]
+// [--quiet]`: every run replayed from its gauge record and compared with the measured motions
+// (experiments/replay_workflow.hpp), also at heading -+ spread, and per frequency band (Hz) when
+// band edges are given. The model is the experiment's ship, or the one of a simulation file
+// (e.g. the one `hydrobem calibrate` writes). Writes misfit.csv and per run a CSV and an SVG
+// into DIR (default EXPERIMENT/results).
 //
 //   hydrobem replay my-experiment/ --calibration my-experiment/results/calibrated_simulation.toml
+//   hydrobem replay seed/ --heading 250 --heading-spread 10 --band-edges 0,1.5,5   # the seed's Figures 6-7
 #include <iostream>
+#include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
@@ -26,6 +30,7 @@ struct ReplayArguments {
   std::string gauge;
   std::optional<double> heading;
   double heading_spread = 0.0;
+  std::vector<double> band_edges;  // Hz
   bool quiet = false;
   bool json = false;
 };
@@ -41,6 +46,8 @@ void run_replay(const ReplayArguments& args) {
   if (!args.gauge.empty()) options.gauge = args.gauge;
   options.heading_deg = args.heading;
   options.heading_spread_deg = args.heading_spread;
+  for (std::size_t i = 1; i < args.band_edges.size(); ++i)
+    options.misfit.bands.push_back({2.0 * std::numbers::pi * args.band_edges[i - 1], 2.0 * std::numbers::pi * args.band_edges[i]});
   std::vector<experiments::RunReplay> replays;
   Progress progress("run", experiment.runs.size(), progress_wanted(args.quiet || args.json));
   for (const auto& run : experiment.runs) {
@@ -56,15 +63,29 @@ void run_replay(const ReplayArguments& args) {
   for (const auto& r : replays)
     for (const auto& w : r.replay.warnings) print_warning(r.file.filename().string() + ": " + w);
   if (args.json) {
-    nlohmann::json runs = nlohmann::json::array();
-    for (const auto& r : replays) {
+    auto modes_of = [](const std::vector<experiments::ModeMisfit>& misfits) {
       nlohmann::json modes = nlohmann::json::object();
-      for (const auto& m : r.misfits)
+      for (const auto& m : misfits) {
+        nlohmann::json bands = nlohmann::json::array();
+        for (const auto& b : m.misfit.bands)
+          bands.push_back({{"f_min_hz", b.band.omega_min / (2.0 * std::numbers::pi)},
+                           {"f_max_hz", b.band.omega_max / (2.0 * std::numbers::pi)},
+                           {"residual", b.residual},
+                           {"amplitude_ratio", b.amplitude_ratio},
+                           {"measured_share", b.measured_share}});
         modes[experiments::to_string(m.mode)] = {{"nrmse", m.misfit.nrmse},
                                                  {"correlation", m.misfit.correlation},
                                                  {"amplitude_ratio", m.misfit.amplitude_ratio},
-                                                 {"period_ratio", m.misfit.period_ratio}};
-      runs.push_back({{"file", r.file.string()}, {"gauge", r.gauge}, {"heading_deg", r.heading_deg}, {"modes", modes}});
+                                                 {"period_ratio", m.misfit.period_ratio},
+                                                 {"bands", bands}};
+      }
+      return modes;
+    };
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& r : replays) {
+      nlohmann::json spread = nlohmann::json::array();
+      for (const auto& h : r.spread) spread.push_back({{"heading_deg", h.heading_deg}, {"modes", modes_of(h.misfits)}});
+      runs.push_back({{"file", r.file.string()}, {"gauge", r.gauge}, {"heading_deg", r.heading_deg}, {"modes", modes_of(r.misfits)}, {"spread", spread}});
     }
     nlohmann::json file_list = nlohmann::json::array();
     for (const auto& f : files) file_list.push_back(f.string());
@@ -76,6 +97,11 @@ void run_replay(const ReplayArguments& args) {
     std::cout << r.file.filename().string() << " (gauge " << r.gauge << ", heading " << r.heading_deg << " deg):";
     for (const auto& m : r.misfits) std::cout << "  " << experiments::to_string(m.mode) << " NRMSE " << m.misfit.nrmse << " r " << m.misfit.correlation;
     std::cout << "\n";
+    for (const auto& h : r.spread) {
+      std::cout << "  at " << h.heading_deg << " deg:";
+      for (const auto& m : h.misfits) std::cout << "  " << experiments::to_string(m.mode) << " NRMSE " << m.misfit.nrmse << " r " << m.misfit.correlation;
+      std::cout << "\n";
+    }
   }
   std::cout << "wrote " << files.size() << " files into " << folder.string() << "\n";
 }
@@ -91,6 +117,9 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--gauge", args.gauge, "Gauge to replay from (default: the first gauge of each record)");
   cmd->add_option("--heading", args.heading, "Wave heading (deg, propagation direction CCW from +x) for every run");
   cmd->add_option("--heading-spread", args.heading_spread, "Also replay at heading -+ this (deg), for the plots");
+  cmd->add_option("--band-edges", args.band_edges, "Also compare per frequency band: edges in Hz, ascending (e.g. 0,1.5,5)")
+      ->delimiter(',')
+      ->expected(2, 64);
   cmd->add_flag("--quiet", args.quiet, "Print nothing but warnings and errors");
   cmd->add_flag("--json", args.json, "Print one JSON summary on stdout");
   cmd->callback([] { run_replay(args); });

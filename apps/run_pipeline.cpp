@@ -1,6 +1,7 @@
 #include "apps/run_pipeline.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -20,6 +21,7 @@
 #include "rao/netcdf_dataset.hpp"
 #include "rao/plots.hpp"
 #include "rao/rigid_body_mass.hpp"
+#include "rao/wamit_out_writer.hpp"
 #include "rao/wamit_writer.hpp"
 
 namespace hydrobem::app {
@@ -191,6 +193,26 @@ rao::FieldPointTable field_point_table(const panel::BoundarySurface& surface,
   return table;
 }
 
+// What the .out reports besides the tables. Its geometry file is the run's .gdf, or the mesh
+// file this run writes (<prefix>_mesh.gdf), blanks and '/' made '_' (readers take the body name
+// from it).
+rao::WamitOutInfo wamit_out_info(const RunSpec& spec, const RunResult& result) {
+  rao::WamitOutInfo info;
+  std::string gdf = spec.output_prefix + "_mesh.gdf";
+  if (spec.mesh.file) {
+    const std::string ext = spec.mesh.file->extension().string();
+    if (ext == ".gdf" || ext == ".GDF") gdf = spec.mesh.file->filename().string();
+  }
+  std::replace_if(
+      gdf.begin(), gdf.end(), [](unsigned char c) { return std::isspace(c) || c == '/'; }, '_');
+  info.geometry_file = gdf;
+  info.geometry_title = result.mesh.name;
+  info.run_title = spec.title;
+  info.body_panels = result.body_panels;
+  info.lid_panels = result.lid_panels;
+  return info;
+}
+
 }  // namespace
 
 BuiltMesh build_mesh(const RunSpec& spec) {
@@ -294,6 +316,8 @@ std::vector<std::filesystem::path> write_outputs(const RunSpec& spec, const RunR
     for (const auto& [ext, present] : written) {
       if (present) files.push_back(with(ext));
     }
+    rao::write_wamit_out(db, with(".out"), wamit_out_info(spec, result));
+    files.push_back(with(".out"));
   }
   if (spec.wants(OutputFormat::Csv)) {
     rao::write_database_csv(db, prefix);

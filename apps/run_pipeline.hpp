@@ -6,7 +6,7 @@
 //   -> boundary surface and frequency sweep (panel/)
 //   -> rao::HydroDatabase (dimensional SI, DESIGN.md conventions) -> RAOs (rao/equations_of_motion)
 //   -> mean drift (panel/mean_drift.hpp) and field points (panel/field_points.hpp) on request
-//   -> files: WAMIT .1 .2 .3 .3fk .3sc .4 .8 .9 .hst .mmx, CSV tables (field points included),
+//   -> files: WAMIT .out .1 .2 .3 .3fk .3sc .4 .8 .9 .hst .mmx, CSV tables (field points included),
 //      SVG plots, the mesh as .gdf.
 //
 // Nothing here prints: warnings and failures come back as data and apps/solve_command.cpp shows

@@ -37,12 +37,11 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/toml_reader.hpp"
 #include "rao/plots.hpp"
 #include "wake/kelvin_wake.hpp"
 #include "wake/passing_track.hpp"
@@ -78,74 +77,11 @@ struct WakeCase {
   std::string prefix = "passing_ship";
 };
 
-// Typed access to the parsed case file; every error names the file, the line and the dotted key.
-class CaseReader {
- public:
-  explicit CaseReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const toml::node& node, const std::string& key, const std::string& message) const {
-    throw InputError(file_, static_cast<long>(node.source().begin.line), key, message);
-  }
-
-  void only_keys(const toml::table& table, const std::string& prefix, std::initializer_list<std::string_view> allowed) const {
-    for (const auto& [key, value] : table) {
-      if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
-      std::string expected;
-      for (auto name : allowed) expected += (expected.empty() ? "" : ", ") + std::string(name);
-      fail(value, dotted(prefix, key.str()), "unknown key (expected one of: " + expected + ")");
-    }
-  }
-
-  const toml::table* table(const toml::table& parent, std::string_view key) const {
-    const toml::node* node = parent.get(key);
-    if (!node) return nullptr;
-    if (!node->is_table()) fail(*node, std::string(key), "must be a table");
-    return node->as_table();
-  }
-
-  std::optional<double> number(const toml::table& t, const std::string& prefix, std::string_view key) const {
-    const toml::node* node = t.get(key);
-    if (!node) return std::nullopt;
-    if (auto v = node->value_exact<int64_t>()) return static_cast<double>(*v);
-    if (auto v = node->value_exact<double>(); v && std::isfinite(*v)) return *v;
-    fail(*node, dotted(prefix, key), "must be a finite number");
-  }
-
-  double required(const toml::table& t, const std::string& prefix, std::string_view key) const {
-    if (auto v = number(t, prefix, key)) return *v;
-    fail(t, dotted(prefix, key), "is required");
-  }
-
-  std::optional<std::string> text(const toml::table& t, const std::string& prefix, std::string_view key) const {
-    const toml::node* node = t.get(key);
-    if (!node) return std::nullopt;
-    if (auto v = node->value_exact<std::string>()) return *v;
-    fail(*node, dotted(prefix, key), "must be a string");
-  }
-
-  // Runs `check` (a validate() of the library) and turns its InputError into one at `node`.
-  template <typename Check>
-  void checked(const toml::node& node, const std::string& prefix, Check&& check) const {
-    try {
-      check();
-    } catch (const InputError& error) {
-      fail(node, dotted(prefix, error.field()), error.message());
-    }
-  }
-
-  static std::string dotted(const std::string& prefix, std::string_view key) {
-    return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
-  }
-
- private:
-  std::string file_;
-};
-
-wake::HullForm read_hull(const CaseReader& r, const toml::table& t, const std::string& prefix, double density,
+wake::HullForm read_hull(const TomlReader& r, const toml::table& t, const std::string& prefix, double density,
                          std::initializer_list<std::string_view> allowed) {
   r.only_keys(t, prefix, allowed);
-  const double length = r.required(t, prefix, "length_m"), beam = r.required(t, prefix, "beam_m");
-  const double draft = r.required(t, prefix, "draft_m");
+  const double length = r.required_number(t, prefix, "length_m"), beam = r.required_number(t, prefix, "beam_m");
+  const double draft = r.required_number(t, prefix, "draft_m");
   const auto mass = r.number(t, prefix, "mass_kg");
   const auto cb = r.number(t, prefix, "block_coefficient");
   if (mass.has_value() == cb.has_value()) r.fail(t, prefix, "give exactly one of mass_kg and block_coefficient");
@@ -158,76 +94,54 @@ wake::HullForm read_hull(const CaseReader& r, const toml::table& t, const std::s
 }
 
 WakeCase read_case(const fs::path& path) {
-  const std::string file = path.string();
-  toml::table root;
-  try {
-    root = toml::parse_file(file);
-  } catch (const toml::parse_error& error) {
-    throw InputError(file, static_cast<long>(error.source().begin.line), "", std::string(error.description()));
-  }
-  const CaseReader r(file);
+  const TomlReader r(path);
+  const toml::table& root = r.root();
   r.only_keys(root, "", {"title", "water_depth_m", "density_kg_m3", "gravity_m_s2", "passing_ship", "moored_ship",
                          "gauges", "record", "wake", "components", "output"});
   WakeCase c;
   c.path = fs::absolute(path);
   c.title = r.text(root, "", "title").value_or("");
-  if (const toml::node* depth = root.get("water_depth_m")) {
-    if (auto word = depth->value_exact<std::string>()) {
-      if (*word != "infinite") r.fail(*depth, "water_depth_m", "must be a number (m) or \"infinite\"");
-    } else {
-      c.depth = *r.number(root, "", "water_depth_m");
-      if (!(c.depth > 0.0)) r.fail(*depth, "water_depth_m", "must be positive");
-    }
-  }
-  c.density = r.number(root, "", "density_kg_m3").value_or(1000.0);
-  c.g = r.number(root, "", "gravity_m_s2").value_or(9.81);
-  if (!(c.density > 0.0)) r.fail(root, "density_kg_m3", "must be positive");
-  if (!(c.g > 0.0)) r.fail(root, "gravity_m_s2", "must be positive");
+  c.depth = r.depth(root, "", "water_depth_m").value_or(c.depth);
+  c.density = r.positive(root, "", "density_kg_m3", "kg/m^3").value_or(c.density);
+  c.g = r.positive(root, "", "gravity_m_s2", "m/s^2").value_or(c.g);
 
-  const toml::table* passing = r.table(root, "passing_ship");
-  if (!passing) r.fail(root, "passing_ship", "is required");
-  c.passing = read_hull(r, *passing, "passing_ship", c.density,
+  const toml::table& passing = r.required_table(root, "", "passing_ship");
+  c.passing = read_hull(r, passing, "passing_ship", c.density,
                         {"length_m", "beam_m", "draft_m", "mass_kg", "block_coefficient", "speed_m_s", "track_y_m",
                          "direction_deg", "abeam_time_s"});
-  c.track.speed = r.required(*passing, "passing_ship", "speed_m_s");
-  c.track.track_y = r.required(*passing, "passing_ship", "track_y_m");
-  c.track.direction_deg = r.required(*passing, "passing_ship", "direction_deg");
-  c.track.abeam_time = r.required(*passing, "passing_ship", "abeam_time_s");
-  r.checked(*passing, "passing_ship", [&] { c.track.validate(); });
-  if (const toml::table* moored = r.table(root, "moored_ship"))
+  c.track.speed = r.required_number(passing, "passing_ship", "speed_m_s");
+  c.track.track_y = r.required_number(passing, "passing_ship", "track_y_m");
+  c.track.direction_deg = r.required_number(passing, "passing_ship", "direction_deg");
+  c.track.abeam_time = r.required_number(passing, "passing_ship", "abeam_time_s");
+  r.checked(passing, "passing_ship", [&] { c.track.validate(); });
+  if (const toml::table* moored = r.table(root, "", "moored_ship"))
     c.moored = read_hull(r, *moored, "moored_ship", c.density, {"length_m", "beam_m", "draft_m", "mass_kg", "block_coefficient"});
   const toml::node& depth_node = root.get("water_depth_m") ? *root.get("water_depth_m") : static_cast<const toml::node&>(root);
   if (!(c.depth > std::max(c.passing.draft, c.moored ? c.moored->draft : 0.0)))
     r.fail(depth_node, "water_depth_m", "must exceed the drafts of both ships");
   if (!(wake::depth_froude_number(c.track.speed, c.g, c.depth) < 1.0))
-    r.fail(*passing, "passing_ship.speed_m_s",
+    r.fail(passing, "passing_ship.speed_m_s",
            "gives a depth Froude number U / sqrt(g h) of 1 or more: the steady wave pattern needs F_h < 1");
 
-  if (const toml::node* gauges = root.get("gauges")) {
-    if (!gauges->is_array_of_tables()) r.fail(*gauges, "gauges", "must be [[gauges]] tables");
-    for (const auto& item : *gauges->as_array()) {
-      const toml::table& g = *item.as_table();
-      r.only_keys(g, "gauges", {"name", "x_m", "y_m"});
-      Gauge gauge{r.text(g, "gauges", "name").value_or(""), r.required(g, "gauges", "x_m"), r.required(g, "gauges", "y_m")};
-      if (gauge.name.empty() || gauge.name.find_first_of(", \t") != std::string::npos)
-        r.fail(g, "gauges.name", "is required: a name without commas or spaces (it heads a CSV column)");
-      c.gauges.push_back(gauge);
-    }
+  for (const toml::table* g : r.tables(root, "", "gauges")) {
+    r.only_keys(*g, "gauges", {"name", "x_m", "y_m"});
+    Gauge gauge{r.text(*g, "gauges", "name").value_or(""), r.required_number(*g, "gauges", "x_m"),
+                r.required_number(*g, "gauges", "y_m")};
+    if (gauge.name.empty() || gauge.name.find_first_of(", \t") != std::string::npos)
+      r.fail(*g, "gauges.name", "is required: a name without commas or spaces (it heads a CSV column)");
+    c.gauges.push_back(gauge);
   }
 
-  const toml::table* record = r.table(root, "record");
-  if (!record) r.fail(root, "record", "is required (start_s, duration_s, sample_rate_hz)");
-  r.only_keys(*record, "record", {"start_s", "duration_s", "sample_rate_hz"});
-  const double start = r.number(*record, "record", "start_s").value_or(0.0);
-  const double duration = r.required(*record, "record", "duration_s");
-  const double rate = r.required(*record, "record", "sample_rate_hz");
-  if (start < 0.0) r.fail(*record, "record.start_s", "must not be negative (the stepper's time starts at 0)");
-  if (!(duration > 0.0)) r.fail(*record, "record.duration_s", "must be positive");
-  if (!(rate > 0.0)) r.fail(*record, "record.sample_rate_hz", "must be positive");
+  const toml::table& record = r.required_table(root, "", "record", "start_s, duration_s, sample_rate_hz");
+  r.only_keys(record, "record", {"start_s", "duration_s", "sample_rate_hz"});
+  const double start = r.number(record, "record", "start_s").value_or(0.0);
+  const double duration = r.required_positive(record, "record", "duration_s", "s");
+  const double rate = r.required_positive(record, "record", "sample_rate_hz", "Hz");
+  if (start < 0.0) r.fail(record, "record.start_s", "must not be negative (the stepper's time starts at 0)");
   c.grid = {start, 1.0 / rate, static_cast<int>(std::floor(duration * rate + 1e-9)) + 1};
-  if (c.grid.count > 200000) r.fail(*record, "record", "asks for more than 200000 samples");
+  if (c.grid.count > 200000) r.fail(record, "record", "asks for more than 200000 samples");
 
-  if (const toml::table* w = r.table(root, "wake")) {
+  if (const toml::table* w = r.table(root, "", "wake")) {
     r.only_keys(*w, "wake", {"max_frequency_hz", "max_angle_deg", "taper_deg", "points_per_oscillation"});
     const auto frequency = r.number(*w, "wake", "max_frequency_hz");
     const auto angle = r.number(*w, "wake", "max_angle_deg");
@@ -245,7 +159,7 @@ WakeCase read_case(const fs::path& path) {
     }
     r.checked(*w, "wake", [&] { c.wake.validate(); });
   }
-  if (const toml::table* comp = r.table(root, "components")) {
+  if (const toml::table* comp = r.table(root, "", "components")) {
     r.only_keys(*comp, "components", {"minimum_relative_amplitude", "ramp_s"});
     c.components.minimum_relative_amplitude =
         r.number(*comp, "components", "minimum_relative_amplitude").value_or(c.components.minimum_relative_amplitude);
@@ -254,7 +168,7 @@ WakeCase read_case(const fs::path& path) {
     r.checked(*comp, "components", [&] { c.components.validate(); });
   }
   c.folder = c.path.parent_path() / "results";
-  if (const toml::table* out = r.table(root, "output")) {
+  if (const toml::table* out = r.table(root, "", "output")) {
     r.only_keys(*out, "output", {"folder", "prefix"});
     if (auto folder = r.text(*out, "output", "folder")) c.folder = c.path.parent_path() / *folder;
     c.prefix = r.text(*out, "output", "prefix").value_or(c.prefix);

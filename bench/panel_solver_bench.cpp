@@ -2,7 +2,8 @@
 // 1000, 2000, 4000 and 6748 panels, port-starboard symmetry used, 6 radiation + 5 diffraction
 // headings, with its parts (assembly, LU factorisation of the assembled matrices, the rest) and
 // the peak memory, next to the floor for the same work: one threaded LAPACK zgetrf per symmetry
-// class for matrices of the same size. At the end it prints the fitted exponents of time against
+// class for matrices of the same size. Wall seconds, and CPU seconds of the process (user +
+// system, both threads) for comparing code on a shared machine. At the end it prints the fitted exponents of time against
 // panel count (least squares in log-log over the sizes run).
 //
 //   build/bench/panel_solver_bench --benchmark_counters_tabular=true
@@ -26,6 +27,14 @@ using namespace hydrobem;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// User + system CPU seconds of the whole process so far.
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 // Peak resident memory of the process so far (GiB); the sizes run in increasing order, so after
@@ -57,22 +66,29 @@ void BM_EssoOsakaFrequency(benchmark::State& state) {
   green.K = omega * omega / options.g;
   green.quadrature_tolerance = options.quadrature_tolerance;
   double assembly = 0.0, factorisation = 0.0, total = 0.0;
+  double assembly_cpu = 0.0, factorisation_cpu = 0.0, total_cpu = 0.0;
   for (auto _ : state) {
     auto start = std::chrono::steady_clock::now();
+    double cpu_start = cpu_seconds();
     std::vector<panel::ClassSystem> systems =
         panel::assemble_influence_matrices(surface, group, green);
     assembly = seconds_since(start);
+    assembly_cpu = cpu_seconds() - cpu_start;
     start = std::chrono::steady_clock::now();
+    cpu_start = cpu_seconds();
     for (auto& c : systems) {
       const panel::DenseLU lu(std::move(c.system));
       benchmark::DoNotOptimize(lu.size());
     }
     factorisation = seconds_since(start);
+    factorisation_cpu = cpu_seconds() - cpu_start;
     systems.clear();
     start = std::chrono::steady_clock::now();
+    cpu_start = cpu_seconds();
     const auto result =
         panel::solve_frequency(surface, omega, {240.0, 245.0, 250.0, 255.0, 260.0}, options);
     total = seconds_since(start);
+    total_cpu = cpu_seconds() - cpu_start;
     benchmark::DoNotOptimize(result.added_mass.data());
   }
   const double peak = peak_memory_gib();
@@ -95,6 +111,9 @@ void BM_EssoOsakaFrequency(benchmark::State& state) {
   state.counters["assembly_share"] = assembly / total;
   state.counters["lu_share"] = factorisation / total;
   state.counters["rest_share"] = std::max(0.0, total - assembly - factorisation) / total;
+  state.counters["total_cpu_s"] = total_cpu;
+  state.counters["assembly_cpu_s"] = assembly_cpu;
+  state.counters["lu_cpu_s"] = factorisation_cpu;
   state.counters["peak_GiB"] = peak;
   state.counters["zgetrf_floor_s"] = floor;
   state.counters["total_over_floor"] = total / floor;

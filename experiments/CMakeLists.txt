@@ -1,6 +1,7 @@
 # experiments/: measured data (the experiment folder), decay analysis, calibration, RAOs from
-# records, replay against the measurement and its misfit. May use: core, rao, timedomain, FFTW,
-# Eigen, toml++.
+# records, replay against the measurement and its misfit, causes, diagnosis and synthetic
+# experiments. May use: core, rao, timedomain, FFTW,
+# wake, Eigen, toml++, nlohmann-json (the diagnosis report).
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 hydrobem_add_library(experiments SOURCES ${sources}
-  DEPS hydrobem::core hydrobem::rao hydrobem::timedomain Eigen3::Eigen tomlplusplus::tomlplusplus hydrobem_fftw3)
+  DEPS hydrobem::core hydrobem::rao hydrobem::timedomain hydrobem::wake Eigen3::Eigen tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json hydrobem_fftw3)

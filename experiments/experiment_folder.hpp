@@ -80,6 +80,9 @@ struct ShipDescription {
   double mass = 0.0;                                   // kg
   Eigen::Vector3d center_of_gravity = Eigen::Vector3d::Zero();  // m
   Eigen::Vector3d gyration_radii = Eigen::Vector3d::Zero();     // m, about the COG
+  // Main dimensions (optional keys length_m, beam_m, draft_m beyond the spec's, which allows
+  // extra keys): the passing-ship suction needs the hull's size.
+  std::optional<double> length, beam, draft;                    // m
 };
 
 struct DecayTest {

@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "experiments/replay_workflow.hpp"
+#include "experiments/spectral.hpp"
 #include "rao/plots.hpp"
 
 namespace hydrobem::experiments {
@@ -19,6 +20,26 @@ constexpr double kPi = std::numbers::pi;
 double display_scale(Mode mode) { return is_rotation(mode) ? 180.0 / kPi : 1.0; }
 std::string display_unit(Mode mode) { return is_rotation(mode) ? "deg/m" : "m/m"; }
 double degrees(std::complex<double> z) { return std::arg(z) * 180.0 / kPi; }
+
+// The modes a mode list means when empty: every rotational mode the first run measured, then heave,
+// yaw, sway, surge.
+std::vector<Mode> measured_modes(const Experiment& e, const std::vector<Mode>& modes) {
+  if (!modes.empty()) return modes;
+  std::vector<Mode> out;
+  for (Mode m : {Mode::Roll, Mode::Pitch, Mode::Heave, Mode::Yaw, Mode::Sway, Mode::Surge})
+    if (e.runs.front().record.has(m)) out.push_back(m);
+  return out;
+}
+
+// f in [f_min, f_max], the edges widened by rounding (a bin k / (N dt) computed through rad/s).
+bool inside(const SpectrumBand& b, double f) {
+  const double slack = 1e-9 * b.f_max_hz;
+  return f >= b.f_min_hz - slack && f <= b.f_max_hz + slack;
+}
+
+void require_runs(const Experiment& e) {
+  if (e.runs.empty()) throw InputError((e.folder / "experiment.toml").string(), 0, "runs", "the experiment has no [[runs]]");
+}
 
 }  // namespace
 
@@ -31,11 +52,8 @@ void RecordsRaoWorkflowOptions::validate() const {
 
 RecordsRaoOutcome estimate_raos_from_records(const ShipModel& ship, const Experiment& e, const RecordsRaoWorkflowOptions& options) {
   options.validate();
-  if (e.runs.empty()) throw InputError((e.folder / "experiment.toml").string(), 0, "runs", "the experiment has no [[runs]]");
-  std::vector<Mode> modes = options.modes;
-  if (modes.empty())
-    for (Mode m : {Mode::Roll, Mode::Pitch, Mode::Heave, Mode::Yaw, Mode::Sway, Mode::Surge})
-      if (e.runs.front().record.has(m)) modes.push_back(m);
+  require_runs(e);
+  const std::vector<Mode> modes = measured_modes(e, options.modes);
   const double g = ship.hydrodynamics->table.g, depth = ship.hydrodynamics->table.depth;
   RecordsRaoOutcome out;
   out.nominal_heading_deg = heading_of_run(e.runs.front(), options.heading_deg);
@@ -134,6 +152,96 @@ std::vector<std::filesystem::path> write_records_raos(const RecordsRaoOutcome& o
     figure.columns = 1;
     figure.panels.push_back(panel);
     const std::filesystem::path svg = folder / ("rao_" + name + ".svg");
+    rao::write_svg(figure, svg);
+    files.push_back(svg);
+  }
+  return files;
+}
+
+void AmplitudeSpectraOptions::validate() const {
+  require_option(!bands.empty(), "bands", 0.0, "at least one frequency band");
+  for (const SpectrumBand& b : bands) {
+    require_option(b.f_min_hz >= 0.0, "bands.f_min_hz", b.f_min_hz, "must be >= 0");
+    require_option(b.f_max_hz > b.f_min_hz, "bands.f_max_hz", b.f_max_hz, "must exceed the band's f_min_hz");
+  }
+}
+
+std::vector<ChannelSpectra> amplitude_spectra(const Experiment& e, const AmplitudeSpectraOptions& options) {
+  options.validate();
+  require_runs(e);
+  auto in_band = [&](double f) {
+    for (const SpectrumBand& b : options.bands)
+      if (inside(b, f)) return true;
+    return false;
+  };
+  // One-sided amplitudes 2 |Y_k| / N of x minus its mean, k >= 1, on the bins inside the bands.
+  auto spectrum = [&](const std::string& run, const Eigen::VectorXd& x, double step) {
+    const Eigen::Index n = x.size();
+    const ComplexVector y = real_fft(x.array() - x.mean(), n);
+    RunSpectrum s{run, {}, {}};
+    for (std::size_t k = 1; k < y.size(); ++k) {
+      const double f = bin_frequency(static_cast<Eigen::Index>(k), n, step) / (2.0 * kPi);
+      if (!in_band(f)) continue;
+      s.frequency_hz.push_back(f);
+      s.amplitude.push_back(2.0 * std::abs(y[k]) / static_cast<double>(n));
+    }
+    return s;
+  };
+  std::vector<ChannelSpectra> out;
+  ChannelSpectra gauge;
+  for (const Run& run : e.runs) {
+    std::string name;
+    const GaugeRecord g = gauge_of_run(e, run, options.gauge, name);
+    if (gauge.channel.empty()) gauge.channel = name;
+    gauge.runs.push_back(spectrum(run.record.file.stem().string(), g.elevation, g.step));
+  }
+  out.push_back(std::move(gauge));
+  for (Mode mode : measured_modes(e, options.modes)) {
+    ChannelSpectra c{to_string(mode), mode, {}};
+    for (const Run& run : e.runs) c.runs.push_back(spectrum(run.record.file.stem().string(), run.record.motion(mode), run.record.step));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<std::filesystem::path> write_amplitude_spectra(const std::vector<ChannelSpectra>& spectra, const std::vector<SpectrumBand>& bands,
+                                                           const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  std::vector<std::filesystem::path> files;
+  for (const ChannelSpectra& c : spectra) {
+    const double scale = c.mode ? display_scale(*c.mode) : 1.0;
+    const std::string unit = c.mode && is_rotation(*c.mode) ? "deg" : "m";
+    const std::string what = c.mode ? c.channel : "elevation at gauge " + c.channel;
+    const std::filesystem::path csv = folder / ("spectrum_" + c.channel + ".csv");
+    write_file_atomically(csv, [&](std::ostream& s) {
+      s << "# amplitude spectrum of the " << what << ": 2 |DFT| / N of the whole record, mean removed, no window\n"
+        << "run,f_hz,amplitude_" << unit << '\n' << std::setprecision(8);
+      for (const RunSpectrum& r : c.runs)
+        for (std::size_t k = 0; k < r.frequency_hz.size(); ++k) s << r.run << ',' << r.frequency_hz[k] << ',' << r.amplitude[k] * scale << '\n';
+    });
+    files.push_back(csv);
+    rao::PlotFigure figure;
+    figure.title = "Amplitude spectrum of the " + what;
+    figure.columns = 1;
+    for (const SpectrumBand& b : bands) {
+      rao::PlotPanel panel;
+      std::ostringstream title;
+      title << b.f_min_hz << " Hz to " << b.f_max_hz << " Hz";
+      panel.title = title.str();
+      panel.x_label = "f (Hz)";
+      panel.y_label = "amplitude (" + unit + ")";
+      for (const RunSpectrum& r : c.runs) {
+        rao::PlotCurve curve{r.run, {}, {}, false};
+        for (std::size_t k = 0; k < r.frequency_hz.size(); ++k)
+          if (inside(b, r.frequency_hz[k])) {
+            curve.x.push_back(r.frequency_hz[k]);
+            curve.y.push_back(r.amplitude[k] * scale);
+          }
+        panel.curves.push_back(std::move(curve));
+      }
+      figure.panels.push_back(std::move(panel));
+    }
+    const std::filesystem::path svg = folder / ("spectrum_" + c.channel + ".svg");
     rao::write_svg(figure, svg);
     files.push_back(svg);
   }

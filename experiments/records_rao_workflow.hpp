@@ -8,6 +8,8 @@
 //   rao_h1_<mode>.csv      omega, |H1|, phase, coherence, CI of |H1|, phase error, then the
 //                          computed |RAO| at each heading of the range
 //   rao_<mode>.svg         |RAO| against omega: H1 with its interval, the peaks, the computed lines
+//   spectrum_<channel>.csv run, f, amplitude: the amplitude spectra of the gauge and of each mode
+//   spectrum_<channel>.svg one panel per frequency band, one curve per run (the seed's Figures 9-11)
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -48,5 +50,46 @@ RecordsRaoOutcome estimate_raos_from_records(const ShipModel& ship, const Experi
                                              const RecordsRaoWorkflowOptions& options = {});
 
 std::vector<std::filesystem::path> write_records_raos(const RecordsRaoOutcome& outcome, const std::filesystem::path& folder);
+
+// The seed's Figures 9-11: the amplitude spectrum of every run's gauge record and motions, from
+// the DFT of the whole record with its mean removed and no window (the seed's estimator, (a) of
+// experiments/records_rao.hpp): the amplitude of the harmonic on bin k, a_k = 2 |Y_k| / N
+// (experiments/spectral.hpp), at f_k = k / (N dt) (Hz), k >= 1, for the bins inside the bands
+// [f_min, f_max]. In memory SI (m, rad); the files write rotations in deg.
+struct SpectrumBand {
+  double f_min_hz = 0.0;
+  double f_max_hz = 0.0;
+};
+// The seed's figures: 0-1.5 Hz (the tanker's roll and pitch resonances near 0.75 Hz) and
+// 1.5-5 Hz (the wake's transverse waves from g / (2 pi U) = 1.95 Hz and its divergent waves).
+inline const std::vector<SpectrumBand> kSeedSpectrumBands{{0.0, 1.5}, {1.5, 5.0}};
+
+struct AmplitudeSpectraOptions {
+  std::optional<std::string> gauge;   // default: each run's first gauge with a position
+  std::vector<Mode> modes;            // default: as RecordsRaoWorkflowOptions::modes
+  std::vector<SpectrumBand> bands = kSeedSpectrumBands;
+  void validate() const;              // InputError naming the field, its value and the rule
+};
+
+struct RunSpectrum {
+  std::string run;                    // file stem (T01 ...)
+  std::vector<double> frequency_hz;   // the bins inside any band, ascending
+  std::vector<double> amplitude;      // m or rad
+};
+
+struct ChannelSpectra {
+  std::string channel;                // the gauge's name, or the mode's ("roll")
+  std::optional<Mode> mode;           // absent for the gauge
+  std::vector<RunSpectrum> runs;
+};
+
+// The gauge first, then the modes. Throws InputError when there are no runs or a run lacks the
+// gauge or a mode.
+std::vector<ChannelSpectra> amplitude_spectra(const Experiment& experiment, const AmplitudeSpectraOptions& options = {});
+
+// spectrum_<channel>.csv and .svg per channel; returns the files written.
+std::vector<std::filesystem::path> write_amplitude_spectra(const std::vector<ChannelSpectra>& spectra,
+                                                           const std::vector<SpectrumBand>& bands,
+                                                           const std::filesystem::path& folder);
 
 }  // namespace hydrobem::experiments

@@ -69,14 +69,21 @@ RunReplay replay_run(const ShipModel& ship, const Experiment& e, const Run& run,
     return options.method == ReplayMethod::TimeDomain ? replay_time_domain(ship, gauge, heading, options.time_domain)
                                                        : replay_frequency_domain(ship, gauge, heading, options.frequency_domain);
   };
+  auto misfits_of = [&](const ReplayResult& replay) {
+    std::vector<ModeMisfit> misfits;
+    for (int mode = 0; mode < 6; ++mode)
+      if (run.record.has(mode_at(mode)))
+        misfits.push_back({mode_at(mode), compare_motion(run.record.motion(mode_at(mode)), replay.motions.col(mode), gauge.step, options.misfit)});
+    return misfits;
+  };
   out.replay = replay_at(out.heading_deg);
+  out.misfits = misfits_of(out.replay);
   if (options.heading_spread_deg > 0.0)
-    for (double heading : {out.heading_deg - options.heading_spread_deg, out.heading_deg + options.heading_spread_deg})
-      out.spread.emplace_back(heading, replay_at(heading));
-  for (int mode = 0; mode < 6; ++mode) {
-    if (!run.record.has(mode_at(mode))) continue;
-    out.misfits.push_back({mode_at(mode), compare_motion(run.record.motion(mode_at(mode)), out.replay.motions.col(mode), gauge.step, options.misfit)});
-  }
+    for (double heading : {out.heading_deg - options.heading_spread_deg, out.heading_deg + options.heading_spread_deg}) {
+      HeadingReplay h{heading, replay_at(heading), {}};
+      h.misfits = misfits_of(h.replay);
+      out.spread.push_back(std::move(h));
+    }
   return out;
 }
 
@@ -84,13 +91,38 @@ std::vector<std::filesystem::path> write_replays(const std::vector<RunReplay>& r
   std::filesystem::create_directories(folder);
   std::vector<std::filesystem::path> files;
   const std::filesystem::path table = folder / "misfit.csv";
+  // The bands of the first misfit (every misfit of one workflow has the same).
+  std::vector<FrequencyBand> bands;
+  for (const RunReplay& r : replays)
+    if (!r.misfits.empty()) {
+      for (const BandMisfit& b : r.misfits.front().misfit.bands) bands.push_back(b.band);
+      break;
+    }
   write_file_atomically(table, [&](std::ostream& s) {
-    s << "run,gauge,mode,heading_deg,nrmse,correlation,amplitude_ratio,period_ratio,measured_rms,simulated_rms\n" << std::setprecision(8);
-    for (const RunReplay& r : replays)
-      for (const ModeMisfit& m : r.misfits)
-        s << stem(r.file) << ',' << r.gauge << ',' << to_string(m.mode) << ',' << r.heading_deg << ',' << m.misfit.nrmse << ','
+    s << std::setprecision(8);
+    if (!bands.empty()) {
+      s << "#";
+      for (std::size_t b = 0; b < bands.size(); ++b)
+        s << " band" << b + 1 << " = " << bands[b].omega_min / (2.0 * kPi) << "-" << bands[b].omega_max / (2.0 * kPi) << " Hz;";
+      s << " residual and amplitude ratio of the DFT bins in the band, measured_share its share of the measured variance\n";
+    }
+    s << "run,gauge,mode,heading_deg,nrmse,correlation,amplitude_ratio,period_ratio,measured_rms,simulated_rms";
+    for (std::size_t b = 1; b <= bands.size(); ++b)
+      s << ",band" << b << "_residual,band" << b << "_amplitude_ratio,band" << b << "_measured_share";
+    s << '\n';
+    auto rows = [&](const RunReplay& r, double heading, const std::vector<ModeMisfit>& misfits) {
+      for (const ModeMisfit& m : misfits) {
+        s << stem(r.file) << ',' << r.gauge << ',' << to_string(m.mode) << ',' << heading << ',' << m.misfit.nrmse << ','
           << m.misfit.correlation << ',' << m.misfit.amplitude_ratio << ',' << m.misfit.period_ratio << ',' << m.misfit.measured_rms << ','
-          << m.misfit.simulated_rms << '\n';
+          << m.misfit.simulated_rms;
+        for (const BandMisfit& b : m.misfit.bands) s << ',' << b.residual << ',' << b.amplitude_ratio << ',' << b.measured_share;
+        s << '\n';
+      }
+    };
+    for (const RunReplay& r : replays) {
+      rows(r, r.heading_deg, r.misfits);
+      for (const HeadingReplay& h : r.spread) rows(r, h.heading_deg, h.misfits);
+    }
   });
   files.push_back(table);
   for (std::size_t i = 0; i < replays.size(); ++i) {
@@ -114,6 +146,14 @@ std::vector<std::filesystem::path> write_replays(const std::vector<RunReplay>& r
     figure.title = stem(r.file) + ": measured and replayed from gauge " + r.gauge;
     figure.columns = 2;
     const std::vector<double> time(t.data(), t.data() + t.size());
+    // The record replayed from first (the seed's Figure 5), then the motions (its Figures 6-7).
+    rao::PlotPanel wave;
+    wave.title = "elevation at gauge " + r.gauge;
+    wave.x_label = "t (s)";
+    wave.y_label = r.gauge + "_m";
+    const Eigen::VectorXd& eta = record.gauge(r.gauge);
+    wave.curves.push_back({"measured", time, std::vector<double>(eta.data(), eta.data() + eta.size()), false});
+    figure.panels.push_back(wave);
     for (const ModeMisfit& m : r.misfits) {
       rao::PlotPanel panel;
       std::ostringstream title;
@@ -130,10 +170,10 @@ std::vector<std::filesystem::path> write_replays(const std::vector<RunReplay>& r
       std::ostringstream label;
       label << "simulated, " << r.heading_deg << " deg";
       panel.curves.push_back({label.str(), time, series(r.replay.motions.col(index(m.mode))), false});
-      for (const auto& [heading, result] : r.spread) {
+      for (const HeadingReplay& h : r.spread) {
         std::ostringstream other;
-        other << "simulated, " << heading << " deg";
-        panel.curves.push_back({other.str(), time, series(result.motions.col(index(m.mode))), true});
+        other << "simulated, " << h.heading_deg << " deg";
+        panel.curves.push_back({other.str(), time, series(h.replay.motions.col(index(m.mode))), true});
       }
       figure.panels.push_back(panel);
     }

@@ -1,13 +1,15 @@
 #pragma once
 // `hydrobem replay EXPERIMENT/`: every run (repeat) of an experiment replayed from its gauge
 // record (experiments/replay.hpp) and compared with the measured motions
-// (experiments/misfit.hpp), per mode and repeat; optionally also at heading +- spread (the
-// seed's Figures 6-7 show 240, 250 and 260 deg).
+// (experiments/misfit.hpp), per mode and repeat; optionally also at heading -+ spread (the
+// seed's Figures 6-7 show 240, 250 and 260 deg), each compared with the measured motions too.
 //
 // Outputs (atomically, into one folder):
-//   misfit.csv                 run, mode, heading, NRMSE, correlation, amplitude and period ratios
+//   misfit.csv                 run, mode, heading, NRMSE, correlation, amplitude and period ratios,
+//                              rms; with misfit bands, per band its residual, amplitude ratio and
+//                              share of the measured variance (band<i>_..., edges in a # line)
 //   replay_<run>.csv           t, then measured and simulated per mode (m, deg)
-//   replay_<run>.svg           measured and simulated motions, one panel per mode
+//   replay_<run>.svg           the gauge record, then measured and simulated motions per mode
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,7 +29,7 @@ struct ReplayWorkflowOptions {
   ReplayMethod method = ReplayMethod::TimeDomain;
   std::optional<std::string> gauge;      // default: the first gauge of the record with a position
   std::optional<double> heading_deg;     // default: each run's heading_deg
-  double heading_spread_deg = 0.0;       // > 0: also replay at heading -+ spread (plots only)
+  double heading_spread_deg = 0.0;       // > 0: also replay at heading -+ spread
   TimeDomainReplayOptions time_domain;
   FrequencyDomainReplayOptions frequency_domain;
   MisfitOptions misfit;
@@ -39,13 +41,20 @@ struct ModeMisfit {
   Misfit misfit;
 };
 
+// A replay at one heading and its misfit per measured mode.
+struct HeadingReplay {
+  double heading_deg = 0.0;
+  ReplayResult replay;
+  std::vector<ModeMisfit> misfits;         // the modes the record measured
+};
+
 struct RunReplay {
   std::filesystem::path file;
   std::string gauge;
   double heading_deg = 0.0;
   ReplayResult replay;                     // at heading_deg
-  std::vector<std::pair<double, ReplayResult>> spread;  // (heading, result) at -+ spread
-  std::vector<ModeMisfit> misfits;         // the modes the record measured
+  std::vector<ModeMisfit> misfits;         // at heading_deg, the modes the record measured
+  std::vector<HeadingReplay> spread;       // at heading_deg - spread and + spread
 };
 
 // The gauge (name, record and position) a run is replayed from. Throws InputError naming the

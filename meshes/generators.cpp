@@ -35,6 +35,19 @@ std::string format(double value) {
   return out.str();
 }
 
+// Each main dimension of a ship-like body (m) > 0, and enough panels.
+void require_hull(double length, double beam, double draft, std::size_t panels) {
+  detail::require_positive(length, "length");
+  detail::require_positive(beam, "beam");
+  detail::require_positive(draft, "draft");
+  require_panels(panels);
+}
+
+// "barge 80 x 10 x 5": the mesh name of a ship-like body.
+std::string hull_name(const std::string& kind, double length, double beam, double draft) {
+  return kind + " " + format(length) + " x " + format(beam) + " x " + format(draft);
+}
+
 double aspect_error(double length_a, double length_b) { return std::abs(std::log(length_a / length_b)); }
 
 // Adds the quads of a structured grid of vertex indices: grid[i][j], i along u, j along v, with
@@ -147,16 +160,10 @@ Mesh generate_cylinder(const CylinderOptions& options) {
     }
   }
   add_grid(builder, grid);
-  return builder.finish("cylinder R=" + format(r) + " T=" + format(t),
-                        options.half);
+  return builder.finish("cylinder R=" + format(r) + " T=" + format(t), options.half);
 }
 
-void BargeOptions::validate() const {
-  detail::require_positive(length, "length");
-  detail::require_positive(beam, "beam");
-  detail::require_positive(draft, "draft");
-  require_panels(panels);
-}
+void BargeOptions::validate() const { require_hull(length, beam, draft, panels); }
 
 Mesh generate_barge(const BargeOptions& options) {
   options.validate();
@@ -200,17 +207,10 @@ Mesh generate_barge(const BargeOptions& options) {
   face(nx, ny, [&](std::size_t u, std::size_t v) { return point(nx - u, v, 0); });   // bottom: (-x) x (+y) = -z
   face(ny, nz, [&](std::size_t u, std::size_t v) { return point(nx, u, v); });       // bow x = L/2: (+y) x (+z) = +x
   face(ny, nz, [&](std::size_t u, std::size_t v) { return point(0, ny - u, v); });   // stern: (-y) x (+z) = -x
-  return builder.finish("barge " + format(l) + " x " + format(b) + " x " +
-                            format(t),
-                        options.half);
+  return builder.finish(hull_name("barge", l, b, t), options.half);
 }
 
-void WigleyOptions::validate() const {
-  detail::require_positive(length, "length");
-  detail::require_positive(beam, "beam");
-  detail::require_positive(draft, "draft");
-  require_panels(panels);
-}
+void WigleyOptions::validate() const { require_hull(length, beam, draft, panels); }
 
 Mesh generate_wigley(const WigleyOptions& options) {
   options.validate();
@@ -252,9 +252,7 @@ Mesh generate_wigley(const WigleyOptions& options) {
     for (std::size_t k = 0; k <= nz; ++k) by_depth[k][nx - i] = grid[i][k];
   }
   add_grid(builder, by_depth);
-  return builder.finish("wigley " + format(l) + " x " + format(b) + " x " +
-                            format(t),
-                        options.half);
+  return builder.finish(hull_name("wigley", l, b, t), options.half);
 }
 
 std::string to_string(GeneratorKind kind) {

@@ -25,11 +25,12 @@ DenseLU::DenseLU(Eigen::MatrixXcd matrix) : lu_(std::move(matrix)) {
 
 Eigen::MatrixXcd DenseLU::solve(const Eigen::MatrixXcd& rhs) const {
   HYDROBEM_VERIFY(rhs.rows() == lu_.rows(), "rhs has " << rhs.rows() << " rows");
+  HYDROBEM_VERIFY(rhs.allFinite(), "right-hand side has a non-finite entry");
   Eigen::MatrixXcd x = rhs;
   const lapack_int n = static_cast<lapack_int>(lu_.rows());
   const lapack_int info =
-      LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', n, static_cast<lapack_int>(x.cols()), lu_.data(), n,
-                     pivots_.data(), x.data(), n);
+      LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', n, static_cast<lapack_int>(x.cols()), lu_.data(),
+                          n, pivots_.data(), x.data(), n);
   HYDROBEM_VERIFY(info == 0, "zgetrs argument " << -info << " invalid");
   return x;
 }

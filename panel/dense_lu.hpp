@@ -1,7 +1,9 @@
 #pragma once
 // Dense complex LU factorisation through LAPACK (zgetrf/zgetrs of OpenBLAS, multithreaded).
 // One factorisation per frequency serves every right-hand side: the 6 radiation problems and
-// all diffraction headings (DESIGN.md, "Where the speed comes from").
+// all diffraction headings (DESIGN.md, "Where the speed comes from"). The factorisation rejects a
+// matrix with a NaN (LAPACKE's check); the solves check only the right-hand sides (zgetrs_work:
+// no second scan of the factors).
 #include <vector>
 
 #include <Eigen/Core>

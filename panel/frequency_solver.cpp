@@ -29,6 +29,16 @@ std::vector<std::vector<int>> modes_by_class(const SymmetryGroup& group) {
   return out;
 }
 
+// The generalised normals of the given modes (columns), complex: the right-hand sides of the
+// radiation problems are -S times these.
+Eigen::MatrixXcd class_normals(const BoundarySurface& s, const std::vector<int>& modes) {
+  Eigen::MatrixXcd out(s.mode_normal.rows(), static_cast<Eigen::Index>(modes.size()));
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    out.col(static_cast<Eigen::Index>(k)) = s.mode_normal.col(modes[k]).cast<Complex>();
+  }
+  return out;
+}
+
 // sum_p f(p) n_i(p) a(p) over the stored body panels.
 Complex integrate_with_normal(const BoundarySurface& s, const Eigen::VectorXcd& f, int mode) {
   Complex sum{0.0, 0.0};
@@ -117,7 +127,7 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   green.K = omega * omega / options.g;
   green.depth = options.depth;
   green.quadrature_tolerance = options.quadrature_tolerance;
-  const std::vector<ClassSystem> systems = assemble_influence_matrices(surface, group, green);
+  std::vector<ClassSystem> systems = assemble_influence_matrices(surface, group, green);
 
   const Eigen::Index nb = static_cast<Eigen::Index>(surface.body.count());
   const Eigen::Index n = systems.front().system.rows();
@@ -137,27 +147,27 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   for (int c = 0; c < group.size(); ++c) {
     const std::vector<int>& modes = class_modes[static_cast<std::size_t>(c)];
     const Eigen::Index nm = static_cast<Eigen::Index>(modes.size());
-    std::vector<IncidentParts> incident;
+    ClassSystem& system = systems[static_cast<std::size_t>(c)];
     Eigen::MatrixXcd rhs(n, nm + nh);
-    for (Eigen::Index k = 0; k < nm; ++k) {
-      rhs.col(k) = -systems[static_cast<std::size_t>(c)].source *
-                   surface.mode_normal.col(modes[static_cast<std::size_t>(k)]).cast<Complex>();
+    rhs.leftCols(nm).noalias() = -system.source * class_normals(surface, modes);
+    system.source.resize(0, 0);  // its memory is not needed for the rest of this class
+    std::vector<IncidentParts> incident(static_cast<std::size_t>(nh));
+#pragma omp parallel for schedule(dynamic, 1)
+    for (Eigen::Index h = 0; h < nh; ++h) {
+      incident[static_cast<std::size_t>(h)] =
+          incident_parts(surface, group, waves[static_cast<std::size_t>(h)], c, n);
     }
     for (Eigen::Index h = 0; h < nh; ++h) {
-      incident.push_back(incident_parts(surface, group, waves[static_cast<std::size_t>(h)], c, n));
-      rhs.col(nm + h) = 4.0 * kPi * incident.back().potential;
+      rhs.col(nm + h) = 4.0 * kPi * incident[static_cast<std::size_t>(h)].potential;
     }
-    const DenseLU lu(systems[static_cast<std::size_t>(c)].system);
+    // The matrix is factorised in place (moved into the LU, not copied).
+    const DenseLU lu(std::move(system.system));
     const Eigen::MatrixXcd solution = lu.solve(rhs);
 
     for (Eigen::Index k = 0; k < nm; ++k) {
       const Eigen::VectorXcd phi_j = solution.col(k).head(nb);
       const int j = modes[static_cast<std::size_t>(k)];
       result.radiation_potential.col(j) = phi_j;
-      result.far_field_damping[j] =
-          std::isfinite(options.depth)
-              ? std::numeric_limits<double>::quiet_NaN()
-              : far_field_damping(surface, group, phi_j, j, omega, options.rho, options.g);
       for (int i : modes) {
         const Complex value = -options.rho * images * integrate_with_normal(surface, phi_j, i);
         result.added_mass(i, modes[static_cast<std::size_t>(k)]) = value.real();
@@ -183,6 +193,15 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
       }
     }
   }
+  // The energy-flux check of every mode, the modes in parallel (each is a serial sum).
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int j = 0; j < 6; ++j) {
+    result.far_field_damping[j] =
+        std::isfinite(options.depth)
+            ? std::numeric_limits<double>::quiet_NaN()
+            : far_field_damping(surface, group, result.radiation_potential.col(j), j, omega,
+                                options.rho, options.g);
+  }
   result.scattering = result.excitation - result.froude_krylov;
   return result;
 }
@@ -194,18 +213,14 @@ Matrix6d limit_added_mass(const BoundarySurface& surface, GreenFunctionChoice::K
   GreenFunctionChoice green;
   green.kind = limit;
   green.depth = options.depth;  // finite depth: the sea-bed images (green/finite_depth_limits.hpp)
-  const std::vector<ClassSystem> systems = assemble_influence_matrices(surface, group, green);
-  const Eigen::Index nb = static_cast<Eigen::Index>(surface.body.count());
+  std::vector<ClassSystem> systems = assemble_influence_matrices(surface, group, green);
   Matrix6d added_mass = Matrix6d::Zero();
   const auto class_modes = modes_by_class(group);
   for (int c = 0; c < group.size(); ++c) {
     const std::vector<int>& modes = class_modes[static_cast<std::size_t>(c)];
-    Eigen::MatrixXcd rhs(nb, static_cast<Eigen::Index>(modes.size()));
-    for (std::size_t k = 0; k < modes.size(); ++k) {
-      rhs.col(static_cast<Eigen::Index>(k)) =
-          -systems[static_cast<std::size_t>(c)].source * surface.mode_normal.col(modes[k]).cast<Complex>();
-    }
-    const Eigen::MatrixXcd solution = DenseLU(systems[static_cast<std::size_t>(c)].system).solve(rhs);
+    ClassSystem& system = systems[static_cast<std::size_t>(c)];
+    const Eigen::MatrixXcd rhs = -system.source * class_normals(surface, modes);
+    const Eigen::MatrixXcd solution = DenseLU(std::move(system.system)).solve(rhs);
     for (std::size_t k = 0; k < modes.size(); ++k) {
       for (int i : modes) {
         added_mass(i, modes[k]) =

@@ -1,11 +1,13 @@
 #include "panel/influence_matrices.hpp"
 
 #include <omp.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <optional>
 
 #include "core/error.hpp"
@@ -26,15 +28,49 @@ constexpr double kLidDiagonal = 4.0 * kPi;
 
 Vec3 reflect_about_free_surface(const Vec3& x) { return {x.x(), x.y(), -x.z()}; }
 
-// S and D of one body panel at one field point, for the chosen Green function.
+// Asks Linux for transparent huge pages (2 MiB) on a matrix before its first touch: one page fault
+// per 2 MiB instead of per 4 KiB. Faulting in the fresh matrices 4 KiB at a time took ~15% of a
+// 4000-panel frequency on the development machine (perf; a virtual machine, where each fault is
+// costly). Only a hint: where huge pages are off or unsupported, nothing changes.
+void advise_huge_pages(Eigen::MatrixXcd& matrix) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;
+  const auto first = reinterpret_cast<std::uintptr_t>(matrix.data());
+  const std::uintptr_t begin = (first + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end =
+      (first + static_cast<std::uintptr_t>(matrix.size()) * sizeof(Complex)) & ~(kHugePage - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)matrix;
+#endif
+}
+
+// S and D of one body panel at one field point, for the chosen Green function (a lid panel: its
+// integral int G dS in S, D unused).
 struct Influence {
   Complex S{0.0, 0.0};
   Complex D{0.0, 0.0};
 };
 
-class RowAssembler {
+// (G_wave, G_R, G_v) at the field point x and the area centroid c of a panel, as the centroid rule
+// samples them: R = |x - c| horizontally, v = min(z + zeta, 0).
+green::WaveTerms centroid_wave_terms(const Vec3& x, const Vec3& centroid, double K) {
+  const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
+  return green::deep_water_wave_terms(std::sqrt(px * px + py * py),
+                                      std::min(x.z() + centroid.z(), 0.0), K);
+}
+
+// The centroid rule of the header with the wave terms at (x, centroid) given.
+Eigen::Vector2cd centroid_rule_from_terms(const green::WaveTerms& t, const Vec3& x,
+                                          const Vec3& centroid, double area,
+                                          const Eigen::Matrix3d& Q, const Vec3& n, double K);
+
+// The influence of one column panel (body or lid) at one field point: the entry of the matrices
+// before the symmetry classes are summed. Columns (and rows) number the body panels first, then
+// the lid panels.
+class InfluenceAssembler {
  public:
-  RowAssembler(const BoundarySurface& surface, const GreenFunctionChoice& green)
+  InfluenceAssembler(const BoundarySurface& surface, const GreenFunctionChoice& green)
       : surface_(surface), green_(green) {
     quadrature_.tolerance = green.quadrature_tolerance;
     quadrature_.max_order = 10;
@@ -59,8 +95,40 @@ class RowAssembler {
     }
   }
 
+  // Influence of column panel b at the field point x (self = x is panel b's own centroid).
+  // `terms`, when given, are the wave terms at (x, area centroid of b) and b takes the deep-water
+  // centroid rule there (uses_centroid_rule).
+  Influence entry(std::size_t b, const Vec3& x, bool self, const green::WaveTerms* terms) const {
+    const std::size_t nb = surface_.body.count();
+    if (b < nb) return body_panel(b, x, self, terms);
+    return {lid_panel(b - nb, x, self, terms), Complex(0.0, 0.0)};
+  }
+
+  // Whether the wave part of column panel b at the non-self field point x is the deep-water
+  // centroid rule (the same tests as body_panel and lid_panel make).
+  bool uses_centroid_rule(std::size_t b, const Vec3& x) const {
+    if (green_.kind != GreenFunctionChoice::Kind::Wave || finite_) return false;
+    const std::size_t nb = surface_.body.count();
+    if (b < nb) {
+      const double scale = std::min((reflect_about_free_surface(x) - surface_.body.centroid[b]).norm(),
+                                    1.0 / green_.K);
+      return surface_.body.size[b] / scale < 0.5;
+    }
+    const std::size_t l = b - nb;
+    const double scale = std::min((x - surface_.lid.multipole[l].centroid).norm(), 1.0 / green_.K);
+    return surface_.lid.size[l] < 0.5 * scale;
+  }
+
+  // The wave terms the centroid rule of column panel b samples at the field point x.
+  green::WaveTerms centroid_terms(std::size_t b, const Vec3& x) const {
+    const std::size_t nb = surface_.body.count();
+    const PanelSet& set = b < nb ? surface_.body : surface_.lid;
+    return centroid_wave_terms(x, set.multipole[b < nb ? b : b - nb].centroid, green_.K);
+  }
+
+ private:
   // Influence of body panel j at the field point x (self = x is panel j's own centroid).
-  Influence body_panel(std::size_t j, const Vec3& x, bool self) const {
+  Influence body_panel(std::size_t j, const Vec3& x, bool self, const green::WaveTerms* terms) const {
     const green::FlatPanel& panel = surface_.body.flat[j];
     const auto& corners = surface_.body.corners[j];
     const double size = surface_.body.size[j];
@@ -75,7 +143,7 @@ class RowAssembler {
     out.S = direct.source + image_sign_ * image.source;
     out.D = direct.dipole + image_sign_ * image.dipole;
     if (green_.kind == GreenFunctionChoice::Kind::Wave) {
-      const Eigen::Vector2cd wave = wave_part(j, corners, surface_.body.normal[j], size, x);
+      const Eigen::Vector2cd wave = wave_part(j, corners, surface_.body.normal[j], size, x, terms);
       out.S += wave[0];
       out.D += wave[1];
     }
@@ -92,7 +160,7 @@ class RowAssembler {
   }
 
   // int_{lid panel l} G(x, xi) dS with xi on z = 0, where 1/r = 1/r': 2 S_rankine + wave part.
-  Complex lid_panel(std::size_t l, const Vec3& x, bool self) const {
+  Complex lid_panel(std::size_t l, const Vec3& x, bool self, const green::WaveTerms* terms) const {
     const green::FlatPanel& panel = surface_.lid.flat[l];
     const double rankine_source = self ? green::rankine_self_influence(panel).source
                                        : rankine(surface_.lid, l, x).source;
@@ -105,15 +173,15 @@ class RowAssembler {
       // Both points on the free surface: G_wave ~ log R at xi = x (Duffy-graded rule).
       wave = green::integrate_singular(panel, x, 6, 8, integrand);
     } else if (!finite_ && surface_.lid.size[l] < 0.5 * scale) {
-      wave = deep_water_wave_centroid_rule(x, m.centroid, m.area, surface_.lid.second_moment[l],
-                                           m.normal, green_.K)[0];
+      const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
+      wave = centroid_rule_from_terms(t, x, m.centroid, m.area, surface_.lid.second_moment[l],
+                                      m.normal, green_.K)[0];
     } else {
       wave = green::integrate_adaptive(corners, x, integrand, options_for(surface_.lid.size[l]));
     }
     return 2.0 * rankine_source + wave;
   }
 
- private:
   static green::RankinePotentials to_potentials(const green::RankineIntegrals& r) {
     return {r.source, r.dipole};
   }
@@ -205,7 +273,7 @@ class RowAssembler {
   // panel is small seen from the image point, 2x2 and 3x3 Gauss closer, and adaptive subdivision
   // when the image point is within about a panel size.
   Eigen::Vector2cd wave_part(std::size_t j, const std::array<Vec3, 4>& corners, const Vec3& n,
-                             double size, const Vec3& x) const {
+                             double size, const Vec3& x, const green::WaveTerms* terms) const {
     auto integrand = [&](const Vec3& xi) { return wave_kernel(x, xi, n); };
     const Vec3 x_image = reflect_about_free_surface(x);
     // The wave part also oscillates with wavelength 2 pi / K: count that as a length scale.
@@ -214,8 +282,9 @@ class RowAssembler {
     const double ratio = size / scale;
     if (!finite_ && ratio < 0.5) {
       const green::PanelMultipole& m = surface_.body.multipole[j];
-      return deep_water_wave_centroid_rule(x, m.centroid, m.area, surface_.body.second_moment[j],
-                                           n, green_.K);
+      const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
+      return centroid_rule_from_terms(t, x, m.centroid, m.area, surface_.body.second_moment[j], n,
+                                      green_.K);
     }
     const int order = ratio < wave_one_point_ratio_ ? 1 : ratio < 0.5 ? 2 : ratio < 1.0 ? 3 : 0;
     if (order == 0) return green::integrate_adaptive(corners, x_image, integrand, options_for(size));
@@ -234,16 +303,14 @@ class RowAssembler {
   std::optional<green::FiniteDepthLimitGreen> limit_;  // a zero/infinite limit in finite depth
 };
 
-}  // namespace
-
 // The derivatives of G_wave(R, v) to the third from (G, G_R, G_v): G_v = K G + 2K / r' differentiated,
 // and Laplace's equation G_RR + G_R / R + G_vv = 0 (see the header).
-Eigen::Vector2cd deep_water_wave_centroid_rule(const Vec3& x, const Vec3& centroid, double area,
-                                               const Eigen::Matrix3d& Q, const Vec3& n, double K) {
+Eigen::Vector2cd centroid_rule_from_terms(const green::WaveTerms& t, const Vec3& x,
+                                          const Vec3& centroid, double area,
+                                          const Eigen::Matrix3d& Q, const Vec3& n, double K) {
   const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
-  double R = std::sqrt(px * px + py * py);
+  const double R = std::sqrt(px * px + py * py);
   const double v = std::min(x.z() + centroid.z(), 0.0);
-  const green::WaveTerms t = green::deep_water_wave_terms(R, v, K);
   const double r2 = R * R + v * v, inv_r = 1.0 / std::sqrt(r2);
   const double inv_r3 = inv_r * inv_r * inv_r, inv_r5 = inv_r3 * inv_r * inv_r;
   const Complex g = t.G, g_R = t.dG_dR, g_v = t.dG_dv;
@@ -281,11 +348,64 @@ Eigen::Vector2cd deep_water_wave_centroid_rule(const Vec3& x, const Vec3& centro
   return {area * g + 0.5 * u, area * dg_dn + 0.5 * (du_dn_h + du_dzeta * n.z())};
 }
 
+// Reciprocity of the sampled wave terms: (G, G_R, G_v) depend on the two points only through the
+// horizontal distance R and v = z + zeta, both symmetric, and every mirror M is an isometry with
+// M = M^-1 that leaves z alone, so R(M x_a, c_b) = R(M x_b, c_a) when each collocation point is its
+// panel's area centroid (x = c). A node counts as such within this fraction of its panel size
+// (the terms then change by about that fraction of the sampled distance: below 1e-10 relative).
+constexpr double kReciprocityTolerance = 1e-10;
+
+// The (row, column) grid is assembled in square tiles of this many nodes; the tiles (I, J) and
+// (J, I) together, so that an entry's wave terms serve its reciprocal entry, and each tile is
+// written column by column (the matrices are column-major).
+constexpr Eigen::Index kTile = 32;
+
+// Writes one tile (rows r0.., columns c0.., `values` laid out [image][local column][local row])
+// of every class: source = sum_m chi(c, m) S_m, system = 4 pi I - sum_m chi(c, m) D_m in the
+// body columns and K sum_m chi(c, m) L_m (+ 4 pi on the diagonal, kLidDiagonal) in the lid ones.
+void write_tile(const Influence* values, Eigen::Index r0, Eigen::Index r1, Eigen::Index c0,
+                Eigen::Index c1, Eigen::Index nb, double K,
+                const std::array<std::array<double, 4>, 4>& chi, std::vector<ClassSystem>& out) {
+  const int classes = static_cast<int>(out.size());
+  const std::size_t image_stride = static_cast<std::size_t>(kTile * kTile);
+  for (int c = 0; c < classes; ++c) {
+    ClassSystem& target = out[static_cast<std::size_t>(c)];
+    const auto& chi_c = chi[static_cast<std::size_t>(c)];
+    for (Eigen::Index col = c0; col < c1; ++col) {
+      const Influence* column = values + static_cast<std::size_t>((col - c0) * kTile);
+      for (Eigen::Index row = r0; row < r1; ++row) {
+        const std::size_t k = static_cast<std::size_t>(row - r0);
+        Complex S{0.0, 0.0}, D{0.0, 0.0};
+        for (int m = 0; m < classes; ++m) {
+          const Influence& f = column[static_cast<std::size_t>(m) * image_stride + k];
+          S += chi_c[static_cast<std::size_t>(m)] * f.S;
+          D += chi_c[static_cast<std::size_t>(m)] * f.D;
+        }
+        const double diagonal = row == col ? 4.0 * kPi : 0.0;
+        if (col < nb) {
+          target.source(row, col) = S;
+          target.system(row, col) = -D + diagonal;
+        } else {
+          target.system(row, col) = K * S + (row == col ? kLidDiagonal : 0.0);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Eigen::Vector2cd deep_water_wave_centroid_rule(const Vec3& x, const Vec3& centroid, double area,
+                                               const Eigen::Matrix3d& Q, const Vec3& n, double K) {
+  return centroid_rule_from_terms(centroid_wave_terms(x, centroid, K), x, centroid, area, Q, n, K);
+}
+
 
 double influence_memory_bytes(const BoundarySurface& surface, const SymmetryGroup& group) {
   const double n = static_cast<double>(surface.unknowns());
   const double nb = static_cast<double>(surface.body.count());
-  // Per class: system n x n and source n x nb (complex double), plus one LU copy in flight.
+  // Per class: system n x n and source n x nb (complex double), plus one n x n of headroom (the
+  // LU factorises in place; right-hand sides, solutions and workspace are far smaller).
   return group.size() * (n * n + n * nb) * 16.0 + n * n * 16.0;
 }
 
@@ -305,54 +425,76 @@ std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surf
   for (auto& c : out) {  // every entry is written below: no zeroing pass
     c.system.resize(n, n);
     c.source.resize(n, nb);
+    advise_huge_pages(c.system);
+    advise_huge_pages(c.source);
   }
-  const RowAssembler assembler(surface, green);
+  const InfluenceAssembler assembler(surface, green);
+  std::array<std::array<double, 4>, 4> chi{};
+  for (int c = 0; c < classes; ++c) {
+    for (int m = 0; m < classes; ++m) {
+      chi[static_cast<std::size_t>(c)][static_cast<std::size_t>(m)] = group.character(c, m);
+    }
+  }
+  // Node k (row k, column k): its collocation point, and whether that is its panel's area
+  // centroid (kReciprocityTolerance), so that reciprocal entries can share their wave terms.
+  std::vector<Vec3> point(static_cast<std::size_t>(n));
+  std::vector<char> reciprocal(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const bool lid = k >= nb;
+    const PanelSet& set = lid ? surface.lid : surface.body;
+    const std::size_t i = static_cast<std::size_t>(lid ? k - nb : k);
+    point[static_cast<std::size_t>(k)] = set.centroid[i];
+    reciprocal[static_cast<std::size_t>(k)] =
+        (set.centroid[i] - set.multipole[i].centroid).norm() <= kReciprocityTolerance * set.size[i];
+  }
+  const Eigen::Index tiles = (n + kTile - 1) / kTile;
+  std::vector<std::array<Eigen::Index, 2>> tile_pairs;
+  for (Eigen::Index I = 0; I < tiles; ++I) {
+    for (Eigen::Index J = I; J < tiles; ++J) tile_pairs.push_back({I, J});
+  }
+  const std::size_t tile_size = static_cast<std::size_t>(kTile * kTile);
 
 #pragma omp parallel
   {
-    // Per-row scratch: the influences of every panel under every image.
-    std::vector<std::array<Influence, 4>> body_row(static_cast<std::size_t>(nb));
-    std::vector<std::array<Complex, 4>> lid_row(static_cast<std::size_t>(nl));
-#pragma omp for schedule(dynamic, 4)
-    for (Eigen::Index row = 0; row < n; ++row) {
-      const bool lid_point = row >= nb;
-      const Vec3& x = lid_point ? surface.lid.centroid[static_cast<std::size_t>(row - nb)]
-                                : surface.body.centroid[static_cast<std::size_t>(row)];
+    // [direction][image][local column][local row]; direction 0: tile (I, J), 1: tile (J, I).
+    std::vector<Influence> values(2 * static_cast<std::size_t>(classes) * tile_size);
+    Influence* forward_values = values.data();
+    Influence* backward_values = values.data() + static_cast<std::size_t>(classes) * tile_size;
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t p = 0; p < tile_pairs.size(); ++p) {
+      const Eigen::Index r0 = tile_pairs[p][0] * kTile, r1 = std::min(n, r0 + kTile);
+      const Eigen::Index c0 = tile_pairs[p][1] * kTile, c1 = std::min(n, c0 + kTile);
+      const bool diagonal = r0 == c0;
       for (int m = 0; m < classes; ++m) {
-        const Vec3 xm = group.reflect(x, m);
-        for (Eigen::Index j = 0; j < nb; ++j) {
-          const bool self = m == 0 && !lid_point && j == row;
-          body_row[static_cast<std::size_t>(j)][static_cast<std::size_t>(m)] =
-              assembler.body_panel(static_cast<std::size_t>(j), xm, self);
-        }
-        for (Eigen::Index l = 0; l < nl; ++l) {
-          const bool self = m == 0 && lid_point && l == row - nb;
-          lid_row[static_cast<std::size_t>(l)][static_cast<std::size_t>(m)] =
-              assembler.lid_panel(static_cast<std::size_t>(l), xm, self);
+        Influence* forward = forward_values + static_cast<std::size_t>(m) * tile_size;
+        Influence* backward = backward_values + static_cast<std::size_t>(m) * tile_size;
+        for (Eigen::Index b = c0; b < c1; ++b) {
+          const auto bu = static_cast<std::size_t>(b);
+          const Vec3 xb = group.reflect(point[bu], m);
+          for (Eigen::Index a = r0; a < r1; ++a) {
+            const auto au = static_cast<std::size_t>(a);
+            const Vec3 xa = group.reflect(point[au], m);
+            // Row a, column b; and (off the diagonal tiles) row b, column a.
+            Influence& ab = forward[static_cast<std::size_t>((b - c0) * kTile + (a - r0))];
+            if (diagonal) {
+              ab = assembler.entry(bu, xa, m == 0 && a == b, nullptr);
+              continue;
+            }
+            Influence& ba = backward[static_cast<std::size_t>((a - r0) * kTile + (b - c0))];
+            if (reciprocal[au] && reciprocal[bu] && assembler.uses_centroid_rule(bu, xa) &&
+                assembler.uses_centroid_rule(au, xb)) {
+              const green::WaveTerms terms = assembler.centroid_terms(bu, xa);
+              ab = assembler.entry(bu, xa, false, &terms);
+              ba = assembler.entry(au, xb, false, &terms);
+            } else {
+              ab = assembler.entry(bu, xa, false, nullptr);
+              ba = assembler.entry(au, xb, false, nullptr);
+            }
+          }
         }
       }
-      for (int c = 0; c < classes; ++c) {
-        ClassSystem& target = out[static_cast<std::size_t>(c)];
-        for (Eigen::Index j = 0; j < nb; ++j) {
-          Complex S{0.0, 0.0}, D{0.0, 0.0};
-          for (int m = 0; m < classes; ++m) {
-            const Influence& f = body_row[static_cast<std::size_t>(j)][static_cast<std::size_t>(m)];
-            S += group.character(c, m) * f.S;
-            D += group.character(c, m) * f.D;
-          }
-          target.source(row, j) = S;
-          target.system(row, j) = -D;
-        }
-        if (!lid_point) target.system(row, row) += 4.0 * kPi;
-        for (Eigen::Index l = 0; l < nl; ++l) {
-          Complex L{0.0, 0.0};
-          for (int m = 0; m < classes; ++m) {
-            L += group.character(c, m) * lid_row[static_cast<std::size_t>(l)][static_cast<std::size_t>(m)];
-          }
-          target.system(row, nb + l) = green.K * L;
-        }
-        if (lid_point) target.system(row, row) += kLidDiagonal;
-      }
+      write_tile(forward_values, r0, r1, c0, c1, nb, green.K, chi, out);
+      if (!diagonal) write_tile(backward_values, c0, c1, r0, r1, nb, green.K, chi, out);
     }
   }
   return out;

@@ -60,7 +60,10 @@ struct ClassSystem {
 };
 
 // Uses the lid only for Kind::Wave (the limits have no irregular frequencies). Multithreaded
-// over rows (OpenMP).
+// (OpenMP) over pairs of square tiles (I, J), (J, I) of the matrices, written column by column;
+// in deep water an entry and its reciprocal share the wave terms of the centroid rule
+// (G_wave(M x_i, c_j) = G_wave(M x_j, c_i) for every mirror M when the collocation points are the
+// area centroids), which halves the wave-function evaluations.
 std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surface,
                                                      const SymmetryGroup& group,
                                                      const GreenFunctionChoice& green);

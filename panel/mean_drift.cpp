@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "panel/incident_wave.hpp"
 #include "panel/rigid_body_modes.hpp"
+#include "panel/surface_gradient.hpp"
 #include "panel/symmetry_group.hpp"
 
 namespace hydrobem::panel {
@@ -21,6 +22,12 @@ using Vec3c = Eigen::Vector3cd;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 constexpr Complex kI(0.0, 1.0);
+
+// The cross product a x b of complex vectors (Eigen's cross() conjugates its result for complex
+// operands, which the bilinear products of first-order amplitudes here must not).
+Vec3c cross(const Vec3c& a, const Vec3c& b) {
+  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
+}
 
 // One panel of the full body: image `image` of the stored panel `stored`.
 struct FullPanel {
@@ -151,84 +158,19 @@ Eigen::Matrix<double, 6, 1> far_field_drift(const KochinIntegrand& kochin, doubl
   return out;
 }
 
-// The tangential gradient at each full-body centroid as a linear combination of the centroid
-// potentials: grad_t phi(k) = e1 sum_g c1[g] phi(g) + e2 sum_g c2[g] phi(g), from a weighted
-// least-squares fit of phi(t) = a + b.t (+ the quadratic terms when there are enough neighbours)
-// in the tangent-plane coordinates t of the neighbours.
-struct SurfaceGradient {
-  std::vector<std::vector<std::size_t>> neighbours;
-  std::vector<Eigen::VectorXd> c1, c2;
-  std::vector<Vec3> e1, e2;
-
-  Vec3c tangential(std::size_t k, const Eigen::VectorXcd& phi) const {
-    Complex g1{0.0, 0.0}, g2{0.0, 0.0};
-    for (std::size_t i = 0; i < neighbours[k].size(); ++i) {
-      const Complex v = phi[static_cast<Eigen::Index>(neighbours[k][i])];
-      g1 += c1[k][static_cast<Eigen::Index>(i)] * v;
-      g2 += c2[k][static_cast<Eigen::Index>(i)] * v;
-    }
-    return e1[k].cast<Complex>() * g1 + e2[k].cast<Complex>() * g2;
+SurfaceGradient full_body_gradient(const BoundarySurface& s, const SymmetryGroup& group,
+                                   const std::vector<FullPanel>& panels,
+                                   const MeanDriftOptions& o) {
+  SurfacePanels full;
+  for (const FullPanel& f : panels) {
+    std::array<Vec3, 4> corners = s.body.corners[f.stored];
+    for (Vec3& c : corners) c = group.reflect(c, f.image);
+    full.corners.push_back(corners);
+    full.centroid.push_back(f.centroid);
+    full.normal.push_back(f.normal);
+    full.size.push_back(f.size);
   }
-};
-
-SurfaceGradient surface_gradient(const std::vector<FullPanel>& panels, const MeanDriftOptions& o) {
-  SurfaceGradient out;
-  const std::size_t n = panels.size();
-  out.neighbours.resize(n);
-  out.c1.resize(n);
-  out.c2.resize(n);
-  out.e1.resize(n);
-  out.e2.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const FullPanel& f = panels[k];
-    // A tangent basis: the coordinate axis least aligned with n, projected.
-    Vec3 axis = Vec3::Zero();
-    Eigen::Index least;
-    f.normal.cwiseAbs().minCoeff(&least);
-    axis[least] = 1.0;
-    const Vec3 e1 = (axis - axis.dot(f.normal) * f.normal).normalized();
-    const Vec3 e2 = f.normal.cross(e1);
-    out.e1[k] = e1;
-    out.e2[k] = e2;
-    std::vector<std::size_t>& near = out.neighbours[k];
-    double radius = o.neighbour_radius * f.size;
-    for (int attempt = 0; attempt < 4 && near.size() < 6; ++attempt, radius *= 1.5) {
-      near.clear();
-      for (std::size_t g = 0; g < n; ++g) {
-        if ((panels[g].centroid - f.centroid).norm() <= radius &&
-            panels[g].normal.dot(f.normal) >= o.neighbour_min_cosine) {
-          near.push_back(g);
-        }
-      }
-    }
-    const bool quadratic = near.size() >= 9;
-    const Eigen::Index columns = quadratic ? 6 : 3;
-    Eigen::MatrixXd V(static_cast<Eigen::Index>(near.size()), columns);
-    for (std::size_t i = 0; i < near.size(); ++i) {
-      const Vec3 d = (panels[near[i]].centroid - f.centroid) / f.size;
-      const double t1 = d.dot(e1), t2 = d.dot(e2);
-      const double w = 1.0 / std::sqrt(d.squaredNorm() + 0.25);  // sqrt of 1 / (d^2 + 1/4)
-      const auto row = static_cast<Eigen::Index>(i);
-      V(row, 0) = w;
-      V(row, 1) = w * t1;
-      V(row, 2) = w * t2;
-      if (quadratic) {
-        V(row, 3) = w * t1 * t1;
-        V(row, 4) = w * t1 * t2;
-        V(row, 5) = w * t2 * t2;
-      }
-    }
-    const Eigen::MatrixXd pinv = V.completeOrthogonalDecomposition().pseudoInverse();
-    out.c1[k].resize(static_cast<Eigen::Index>(near.size()));
-    out.c2[k].resize(static_cast<Eigen::Index>(near.size()));
-    for (std::size_t i = 0; i < near.size(); ++i) {
-      const auto col = static_cast<Eigen::Index>(i);
-      const double w = V(col, 0);
-      out.c1[k][col] = pinv(1, col) * w / f.size;
-      out.c2[k][col] = pinv(2, col) * w / f.size;
-    }
-  }
-  return out;
+  return SurfaceGradient(full, o.neighbour_min_cosine, o.min_stencil);
 }
 
 // A waterline segment of the full body: an edge of a body panel with both ends on z = 0.
@@ -255,27 +197,86 @@ std::vector<WaterlineSegment> waterline(const BoundarySurface& s, const Symmetry
   return out;
 }
 
-Eigen::Matrix<double, 6, 1> near_field_drift(const std::vector<FullPanel>& panels,
-                                             const SurfaceGradient& gradient,
-                                             const std::vector<WaterlineSegment>& segments,
-                                             const FirstOrder& first, const Eigen::VectorXcd& xi,
-                                             const Matrix6d& mass, double omega,
-                                             const SolverOptions& o) {
+// Waterplane and displaced-volume integrals of the full body, from its wetted panels by the
+// divergence theorem (the waterplane z = 0 closes the surface; n out of the body): for any
+// f(x, y), int_W f dA = -int_S f n_z dS (div(f e_z) = 0), and V = int_S z n_z dS,
+// V x_b = int_S (x z, y z, z^2 / 2) n_z dS. 2 x 2 Gauss points per panel.
+struct WaterplaneAndVolume {
+  double area = 0.0;                  // int_W dA (m^2)
+  Eigen::Vector2d first = Eigen::Vector2d::Zero();   // int_W (x, y) dA (m^3)
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();  // int_W (x, y)^T (x, y) dA (m^4)
+  double volume = 0.0;                // m^3
+  Vec3 buoyancy_centre = Vec3::Zero();  // m
+};
+
+WaterplaneAndVolume waterplane_and_volume(const BoundarySurface& s, const SymmetryGroup& group,
+                                          const std::vector<FullPanel>& panels) {
+  WaterplaneAndVolume out;
+  Vec3 moment = Vec3::Zero();
+  for (const FullPanel& f : panels) {
+    const QuadraturePoint* points = s.body.points(f.stored, 2);
+    for (int q = 0; q < 4; ++q) {
+      const Vec3 x = group.reflect(points[q].point, f.image);
+      const double w = points[q].weight * f.normal.z();
+      const Eigen::Vector2d xy = x.head<2>();
+      out.area -= w;
+      out.first -= w * xy;
+      out.second -= w * xy * xy.transpose();
+      out.volume += w * x.z();
+      moment += w * Vec3(x.x() * x.z(), x.y() * x.z(), 0.5 * x.z() * x.z());
+    }
+  }
+  out.buoyancy_centre = moment / out.volume;
+  return out;
+}
+
+// The time mean of Pinkster's second-order part H of the rotation matrix, for the first-order
+// rotation alpha (rad per unit amplitude): X^(2) = H x for a body point x (Pinkster 1980, ch. 4;
+// the lower-triangular part depends on the order of the three rotations, his order here):
+//     H = [ -(a2^2 + a3^2)/2        0                0          ]
+//         [   a1 a2          -(a1^2 + a3^2)/2        0          ]
+//         [   a1 a3              a2 a3        -(a1^2 + a2^2)/2  ],
+// each product a_i a_j averaging to Re(a_i a_j*) / 2.
+Eigen::Matrix3d mean_second_order_rotation(const Vec3c& a) {
+  const auto m = [&](int i, int j) { return 0.5 * (a[i] * std::conj(a[j])).real(); };
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  H(0, 0) = -0.5 * (m(1, 1) + m(2, 2));
+  H(1, 1) = -0.5 * (m(0, 0) + m(2, 2));
+  H(2, 2) = -0.5 * (m(0, 0) + m(1, 1));
+  H(1, 0) = m(0, 1);
+  H(2, 0) = m(0, 2);
+  H(2, 1) = m(1, 2);
+  return H;
+}
+
+// The near-field terms of one heading (formulas in the header; each 6 x 1).
+struct NearFieldColumn {
+  Vector6d velocity_squared = Vector6d::Zero(), waterline = Vector6d::Zero(),
+           moved_pressure = Vector6d::Zero(), rotation = Vector6d::Zero(),
+           hydrostatic = Vector6d::Zero();
+};
+
+NearFieldColumn near_field_drift(const std::vector<FullPanel>& panels,
+                                 const SurfaceGradient& gradient,
+                                 const std::vector<WaterlineSegment>& segments,
+                                 const WaterplaneAndVolume& statics, const FirstOrder& first,
+                                 const Eigen::VectorXcd& xi,
+                                 const Eigen::Matrix<Complex, 6, 1>& hydrodynamic_load,
+                                 const Matrix6d& mass, double omega, const SolverOptions& o) {
   const Vec3c xi_t = xi.head<3>();
   const Vec3c alpha = xi.tail<3>();
-  Eigen::Matrix<double, 6, 1> F = Eigen::Matrix<double, 6, 1>::Zero();
+  NearFieldColumn out;
   std::vector<Vec3c> grad(panels.size());
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const FullPanel& f = panels[k];
     grad[k] = gradient.tangential(k, first.potential) +
               f.normal.cast<Complex>() * first.normal_velocity[static_cast<Eigen::Index>(k)];
     // (rho / 4) |grad phi|^2 N dS
-    const double quadratic = 0.25 * o.rho * grad[k].squaredNorm();
+    out.velocity_squared += 0.25 * o.rho * grad[k].squaredNorm() * f.area * f.N;
     // (rho / 2) Re{X* . i w grad phi} N dS, X = xi + alpha x x. (Eigen's dot conjugates its left
     // operand.)
-    const Vec3c X = xi_t + alpha.cross(f.centroid.cast<Complex>());
-    const double moved = 0.5 * o.rho * X.dot(kI * omega * grad[k]).real();
-    F += (quadratic + moved) * f.area * f.N;
+    const Vec3c X = xi_t + cross(alpha, f.centroid.cast<Complex>());
+    out.moved_pressure += 0.5 * o.rho * X.dot(kI * omega * grad[k]).real() * f.area * f.N;
   }
   // -(rho g / 4) |zeta_r|^2 N / sqrt(1 - n_z^2) dl along the waterline, by the 2-point Gauss rule
   // per segment; phi at the waterline from the panel's centroid value and gradient.
@@ -290,19 +291,59 @@ Eigen::Matrix<double, 6, 1> near_field_drift(const std::vector<FullPanel>& panel
                           (grad[w.panel].array() * (x - f.centroid).cast<Complex>().array()).sum();
       const Complex zeta = -kI * omega / o.g * phi;
       const Complex zeta_r = zeta - (xi[2] + alpha.x() * x.y() - alpha.y() * x.x());
-      F -= 0.25 * o.rho * o.g * std::norm(zeta_r) * 0.5 * length / slant *
-           rigid_body_normal(x, f.normal);
+      out.waterline -= 0.25 * o.rho * o.g * std::norm(zeta_r) * 0.5 * length / slant *
+                       rigid_body_normal(x, f.normal);
     }
   }
-  // Rotation times the first-order load (F1, M1) = -w^2 M xi:
-  // (1/2) Re{alpha x F1*} and (1/2) Re{alpha x M1* + xi x F1*}.
-  const Eigen::Matrix<Complex, 6, 1> load = -omega * omega * mass.cast<Complex>() * xi;
-  const Vec3c F1 = load.head<3>().conjugate(), M1 = load.tail<3>().conjugate();
-  F.head<3>() += 0.5 * alpha.cross(F1).real();
-  F.tail<3>() += 0.5 * (alpha.cross(M1) + xi_t.cross(F1)).real();
-  return F;
+  // The first-order hydrodynamic load (F1, M1) turned with the body: (1/2) Re{alpha x F1*} and
+  // (1/2) Re{xi x F1* + alpha x M1*} (the first-order pressure on the first-order normal and
+  // moment arm; (x x n)^(1) = xi x n + alpha x (x x n) by the Jacobi identity).
+  const Vec3c F1 = hydrodynamic_load.head<3>().conjugate(), M1 = hydrodynamic_load.tail<3>().conjugate();
+  out.rotation.head<3>() = 0.5 * cross(alpha, F1).real();
+  out.rotation.tail<3>() = 0.5 * (cross(alpha, M1) + cross(xi_t, F1)).real();
+  // The hydrostatic pressure -rho g z on the moved mean wetted surface, to second order: closing
+  // it with the body's own (moved) waterplane W, the closed surface carries the buoyancy
+  // rho g V e_z and the moment rho g V x_b(t) x e_z exactly, and W takes back
+  // -rho g int_W X_3 (n_W, X x n_W) dA with n_W = R e_z. The second-order means (our derivation,
+  // as Pinkster 1980 sec. 4.2 with the hydrostatic load kept on the pressure side):
+  //   F = -rho g int_W [X3^(2) e_z + X3^(1) (alpha x e_z)] dA
+  //   M = rho g V (H x_b) x e_z - rho g int_W [X3^(2) (x x e_z)
+  //         + X3^(1) ((xi + alpha x x) x e_z + x x (alpha x e_z))] dA,
+  // X3^(1) = xi_3 + alpha_1 y - alpha_2 x, X3^(2) = H_31 x + H_32 y on W (z = 0).
+  const Eigen::Matrix3d H = mean_second_order_rotation(alpha);
+  const double rg = o.rho * o.g;
+  const Eigen::Vector2d Hz(H(2, 0), H(2, 1));
+  const Eigen::Vector2d& S1 = statics.first;
+  const Eigen::Matrix2d& S2 = statics.second;
+  // The X3^(1)-weighted integrals int_W X3^(1) (1, x, y) dA; each pairs with the other
+  // first-order factor b as the mean (1/2) Re{a b*}.
+  const Complex I0 = xi[2] * statics.area + alpha.x() * S1.y() - alpha.y() * S1.x();
+  const Complex Ix = xi[2] * S1.x() + alpha.x() * S2(0, 1) - alpha.y() * S2(0, 0);
+  const Complex Iy = xi[2] * S1.y() + alpha.x() * S2(1, 1) - alpha.y() * S2(1, 0);
+  const Vec3c ez(0.0, 0.0, 1.0);
+  const Vec3c az = cross(alpha, ez);  // alpha x e_z = (alpha_2, -alpha_1, 0)
+  // int_W X3^(1) v(x) dA for v linear in x = (x, y, 0): sum over its value at the unit vectors.
+  const Vec3c ex(1.0, 0.0, 0.0), ey(0.0, 1.0, 0.0);
+  const Vec3c moved_arm = I0 * cross(xi_t, ez).conjugate() +
+                          Ix * (cross(cross(alpha, ex), ez) + cross(ex, az)).conjugate() +
+                          Iy * (cross(cross(alpha, ey), ez) + cross(ey, az)).conjugate();
+  out.hydrostatic.head<3>() = -rg * (Hz.dot(S1) * Vec3::UnitZ() +
+                                     0.5 * (I0 * az.conjugate()).real());
+  const Vec3 x_b = statics.buoyancy_centre;
+  // int_W X3^(2) (x x e_z) dA = int (H31 x + H32 y) (y, -x, 0) dA
+  const Vec3 second_arm(Hz.dot(S2.col(1)), -Hz.dot(S2.col(0)), 0.0);
+  // The weight m g at x_g turns with the body too: its second-order moment -m g (H x_g) x e_z
+  // (Pinkster's inertia form of the rotation term carries it; the force of the weight stays
+  // -m g e_z). m and x_g from the mass matrix about the origin (1-based: M_26 = m x_g,
+  // M_34 = m y_g, M_15 = m z_g; rao/rigid_body_mass.hpp).
+  const double m = mass(0, 0);
+  const Vec3 weight_moment_arm =
+      m > 0.0 ? Vec3(Vec3(mass(1, 5), mass(2, 3), mass(0, 4)) / m) : Vec3(Vec3::Zero());
+  out.hydrostatic.tail<3>() = rg * statics.volume * (H * x_b).cross(Vec3::UnitZ()) -
+                              rg * second_arm - rg * 0.5 * moved_arm.real() -
+                              m * o.g * (H * weight_moment_arm).cross(Vec3::UnitZ());
+  return out;
 }
-
 }  // namespace
 
 void MeanDriftOptions::validate() const {
@@ -310,9 +351,9 @@ void MeanDriftOptions::validate() const {
     throw InputError("", 0, "far_field_angles",
                      std::to_string(far_field_angles) + ": at least 8 angles are needed");
   }
-  if (!(neighbour_radius >= 1.0)) {
-    throw InputError("", 0, "neighbour_radius",
-                     std::to_string(neighbour_radius) + ": must be at least 1 panel size");
+  if (min_stencil < 3) {
+    throw InputError("", 0, "min_stencil",
+                     std::to_string(min_stencil) + ": a plane fit needs at least 3 panels");
   }
   if (!(neighbour_min_cosine > -1.0 && neighbour_min_cosine < 1.0)) {
     throw InputError("", 0, "neighbour_min_cosine",
@@ -358,19 +399,36 @@ MeanDrift compute_mean_drift(const BoundarySurface& surface, const FrequencyResu
     throw InputError("", 0, "headings", "the frequency result was solved for other headings");
   }
   const std::vector<FullPanel> panels = unfold(surface, group);
-  const SurfaceGradient gradient = surface_gradient(panels, drift);
+  const SurfaceGradient gradient = full_body_gradient(surface, group, panels, drift);
   const std::vector<WaterlineSegment> segments = waterline(surface, group, panels);
   const bool deep = !std::isfinite(options.depth);
   const double K = result.omega * result.omega / options.g;
 
+  const WaterplaneAndVolume statics = waterplane_and_volume(surface, group, panels);
+  // Radiation load per unit motion, (w^2 A - i w B).
+  const Eigen::Matrix<Complex, 6, 6> radiation =
+      (result.omega * result.omega * result.added_mass).cast<Complex>() -
+      kI * result.omega * result.damping.cast<Complex>();
+
   MeanDrift out;
   out.far_field.setConstant(6, nh, std::numeric_limits<double>::quiet_NaN());
-  out.near_field.setZero(6, nh);
+  for (Eigen::MatrixXd* term : {&out.near_field, &out.terms.velocity_squared, &out.terms.waterline,
+                                &out.terms.moved_pressure, &out.terms.rotation, &out.terms.hydrostatic}) {
+    term->setZero(6, nh);
+  }
   for (Eigen::Index h = 0; h < nh; ++h) {
     const Eigen::VectorXcd xi = motions.col(h);
     const FirstOrder first = first_order(panels, group, result, static_cast<int>(h), xi);
-    out.near_field.col(h) =
-        near_field_drift(panels, gradient, segments, first, xi, mass, result.omega, options);
+    // The first-order hydrodynamic load: excitation plus radiation, X + (w^2 A - i w B) xi.
+    const Eigen::Matrix<Complex, 6, 1> load = result.excitation.col(h) + radiation * xi;
+    const NearFieldColumn c = near_field_drift(panels, gradient, segments, statics, first, xi,
+                                               load, mass, result.omega, options);
+    out.terms.velocity_squared.col(h) = c.velocity_squared;
+    out.terms.waterline.col(h) = c.waterline;
+    out.terms.moved_pressure.col(h) = c.moved_pressure;
+    out.terms.rotation.col(h) = c.rotation;
+    out.terms.hydrostatic.col(h) = c.hydrostatic;
+    out.near_field.col(h) = c.velocity_squared + c.waterline + c.moved_pressure + c.rotation + c.hydrostatic;
     if (deep) {
       const double beta = headings_deg[static_cast<std::size_t>(h)];
       const IncidentWave wave = IncidentWave::make(result.omega, beta, options.depth, options.g);

@@ -21,19 +21,31 @@
 // phi the total first-order potential phi_D + sum_j i w xi_j phi_j, X = xi + alpha x x the
 // first-order displacement of a body point, zeta_r = zeta - (xi_3 + alpha_1 y - alpha_2 x) the
 // relative wave elevation at the waterline WL (zeta = -(i w / g) phi at z = 0) and mean(Re a Re b)
-// = Re(a b*) / 2:
-//     F = (rho / 4) int_S |grad phi|^2 N dS                       (quadratic velocity pressure)
-//       - (rho g / 4) oint_WL |zeta_r|^2 N / sqrt(1 - n_z^2) dl     (intermittently wetted strip)
-//       + (rho / 2) int_S Re{X* . i w grad phi} N dS               (first-order pressure, moved)
-//       + (1/2) Re{alpha x F1*},  and for the moments also (1/2) Re{alpha x M1* + xi x F1*},
-// where (F1, M1) = -w^2 M xi is the first-order load on the body (Newton-Euler about the origin;
-// Pinkster's rotation-times-inertia term). Pinkster's second-order hydrostatic term (his R^(2)
-// acting on the buoyancy) is not included: it changes heave, roll and pitch only.
-// The fluid velocity on the body is the surface gradient of the panel potentials (a weighted
-// least-squares quadratic fit over the neighbouring panel centroids in the panel's tangent plane)
-// plus the known normal derivative sum_j i w xi_j n_j. This reuses the solved potential (so the
-// irregular-frequency removal of the lid carries over and finite depth works) and needs no second
-// assembly and factorisation, which a source formulation would.
+// = Re(a b*) / 2. The terms (NearFieldTerms):
+//     velocity_squared  (rho / 4) int_S |grad phi|^2 N dS
+//     waterline        -(rho g / 4) oint_WL |zeta_r|^2 N / sqrt(1 - n_z^2) dl
+//     moved_pressure    (rho / 2) int_S Re{X* . i w grad phi} N dS
+//     rotation          (1/2) Re{alpha x F1*}, moments (1/2) Re{xi x F1* + alpha x M1*}, with
+//                       (F1, M1) = X_exc + (w^2 A - i w B) xi the first-order HYDRODYNAMIC load
+//     hydrostatic       the hydrostatic pressure on the moved mean wetted surface to second order,
+//                       closed by the body's own waterplane W (buoyancy exact on the closed
+//                       surface, W taken back; H = Pinkster's second-order rotation matrix):
+//                       F = -rho g int_W [X3^(2) e_z + X3^(1) (alpha x e_z)] dA,
+//                       M = rho g V (H x_b) x e_z - rho g int_W [X3^(2) (x x e_z)
+//                           + X3^(1) ((xi + alpha x x) x e_z + x x (alpha x e_z))] dA,
+//                       and the weight's second-order moment -m g (H x_g) x e_z.
+// For a freely floating body the rotation and hydrostatic terms together equal Pinkster's form
+// (1/2) Re{alpha x (M xi_tt)*} + ... (the inertia load turned with the body plus his second-order
+// hydrostatic term; a test checks the identity). Taking the hydrodynamic load keeps the result
+// right for moored bodies and external damping as well.
+// The fluid velocity on the body is the surface gradient of the panel potentials
+// (panel/surface_gradient.hpp: a least-squares quadratic over the compact stencil of corner
+// neighbours on the same face) plus the known normal derivative sum_j i w xi_j n_j. This reuses
+// the solved potential (so the irregular-frequency removal of the lid carries over and finite
+// depth works) and needs no second assembly and factorisation, which a source formulation would.
+// At sharp edges (a box hull's bilge) the velocity is singular as r^(-1/3) and pressure
+// integration converges only as h^(1/3); there the far field is the better surge, sway and yaw
+// (docs/validation.md, "Mean drift").
 //
 // Motions xi are per unit wave amplitude (rao/equations_of_motion.hpp); xi = 0 gives the drift
 // on the body held fixed.
@@ -51,8 +63,9 @@ namespace hydrobem::panel {
 struct MeanDriftOptions {
   // Points of the trapezoidal rule for the far-field theta integrals (spectrally accurate).
   int far_field_angles = 180;
-  // Neighbour search radius for the surface-gradient fit, in panel sizes.
-  double neighbour_radius = 2.0;
+  // Panels in the surface-gradient stencil (panel/surface_gradient.hpp): the ring of panels
+  // sharing a corner, grown until it holds this many (9: a full ring on a structured mesh).
+  int min_stencil = 9;
   // Neighbours across an edge sharper than this (cosine of the angle between the normals) are left
   // out of the fit, so that a bilge or a chine does not mix two faces.
   double neighbour_min_cosine = 0.5;
@@ -61,15 +74,25 @@ struct MeanDriftOptions {
   void validate() const;
 };
 
+// The near field's terms (each 6 x headings, same units; they add up to MeanDrift::near_field).
+struct NearFieldTerms {
+  Eigen::MatrixXd velocity_squared;  // (rho / 4) int |grad phi|^2 N dS
+  Eigen::MatrixXd waterline;         // the intermittently wetted strip
+  Eigen::MatrixXd moved_pressure;    // first-order pressure at the moved body point
+  Eigen::MatrixXd rotation;          // first-order hydrodynamic load turned with the body
+  Eigen::MatrixXd hydrostatic;       // second-order hydrostatic pressure
+};
+
 struct MeanDrift {
   Eigen::MatrixXd far_field;   // 6 x headings; rows 3..5 (heave, roll, pitch) NaN; NaN in finite depth
   Eigen::MatrixXd near_field;  // 6 x headings
+  NearFieldTerms terms;
 };
 
 // Both drifts at the frequency of `result` for the headings it was solved for (`headings_deg`,
 // the same list) and the motions `motions` (6 x headings, per unit amplitude; zero = fixed body).
-// `mass` is the body's 6 x 6 mass matrix about the origin. Throws InputError when the sizes do
-// not match.
+// `mass` is the body's 6 x 6 mass matrix about the origin (for the weight's moment). Throws
+// InputError when the sizes do not match.
 MeanDrift compute_mean_drift(const BoundarySurface& surface, const FrequencyResult& result,
                              const std::vector<double>& headings_deg,
                              const Eigen::MatrixXcd& motions, const Matrix6d& mass,

@@ -102,7 +102,8 @@ void validate_database(const HydroDatabase& db, const std::string& file) {
   };
   real_tables(db.added_mass, "added_mass");
   real_tables(db.damping, "damping");
-  const auto complex_tables = [&](const ComplexTables& t, const std::string& field) {
+  // Per-heading tables (complex forces and RAOs, real mean drift): absent, or modes x headings.
+  const auto heading_tables = [&](const auto& t, const std::string& field) {
     if (t.empty()) return;
     if (t.size() != nf) {
       throw InputError(
@@ -113,11 +114,13 @@ void validate_database(const HydroDatabase& db, const std::string& file) {
     for (std::size_t k = 0; k < nf; ++k)
       require_shape(file, field, t[k].rows(), t[k].cols(), n, nh, k);
   };
-  complex_tables(db.excitation, "excitation");
-  complex_tables(db.froude_krylov, "froude_krylov");
-  complex_tables(db.scattering, "scattering");
-  complex_tables(db.haskind, "haskind");
-  complex_tables(db.rao, "rao");
+  heading_tables(db.excitation, "excitation");
+  heading_tables(db.froude_krylov, "froude_krylov");
+  heading_tables(db.scattering, "scattering");
+  heading_tables(db.haskind, "haskind");
+  heading_tables(db.rao, "rao");
+  heading_tables(db.mean_drift_far_field, "mean_drift_far_field");
+  heading_tables(db.mean_drift_near_field, "mean_drift_near_field");
   const auto square = [&](const std::optional<Eigen::MatrixXd>& m, const std::string& field) {
     if (m) require_shape(file, field, m->rows(), m->cols(), n, n, 0);
   };
@@ -239,6 +242,20 @@ std::vector<double> capytaine_complex_values(const ComplexTables& tables) {
   return v;
 }
 
+// (omega, wave_direction, influenced_dof) holding D_k(dof, h): a real table per heading.
+std::vector<double> heading_values(const std::vector<Eigen::MatrixXd>& tables) {
+  const std::size_t nf = tables.size();
+  const auto n = static_cast<std::size_t>(tables.front().rows());
+  const auto nh = static_cast<std::size_t>(tables.front().cols());
+  std::vector<double> v(nf * nh * n);
+  for (std::size_t k = 0; k < nf; ++k) {
+    for (std::size_t h = 0; h < nh; ++h) {
+      for (std::size_t i = 0; i < n; ++i) v[(k * nh + h) * n + i] = tables[k](i, h);
+    }
+  }
+  return v;
+}
+
 ComplexTables difference(const ComplexTables& a, const ComplexTables& b) {
   ComplexTables d(a.size());
   for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
@@ -349,6 +366,20 @@ void write_dataset(int ncid, const HydroDatabase& db, const std::string& file,
     force(db.haskind, "Haskind_excitation_force", "Excitation force from the Haskind relations",
           d_inf, "");
     force(db.rao, "RAO", "Response amplitude operator", d_rad, "");
+    const auto drift = [&](const std::vector<Eigen::MatrixXd>& t, const std::string& name,
+                           const std::string& long_name, const std::string& method) {
+      if (t.empty()) return;
+      const int var = w.doubles(name, {d_omega, d_dir, d_inf}, heading_values(t), long_name, "");
+      with_coordinates(var, true);
+      w.text(var, "method", method);
+      w.text(var, "units_per_mode",
+             "N/m2 for forces, N m/m2 for moments (per unit wave amplitude squared)");
+    };
+    drift(db.mean_drift_far_field, "mean_drift_far_field", "Mean drift force, far field",
+          "momentum conservation (Kochin function), WAMIT .8; surge, sway and yaw only, the "
+          "other modes 0");
+    drift(db.mean_drift_near_field, "mean_drift_near_field", "Mean drift force, near field",
+          "pressure integration over the body surface, WAMIT .9");
   }
 
   // Statics.
@@ -686,6 +717,25 @@ HydroDatabase read_dataset(int ncid, const std::string& file, const fs::path& pa
                               "radiating_dof", rad_modes);
     }
   }
+
+  // Mean drift (real): element (k, heading h, influenced i) is D_k(i, h).
+  const auto drift = [&](const std::string& name, std::vector<Eigen::MatrixXd>& target) {
+    if (!r.has(name)) return;
+    const Array a = r.array(name, {fdim, "wave_direction", "influenced_dof"});
+    const auto nh = static_cast<Eigen::Index>(db.heading_deg.size());
+    for (const std::size_t k : order) {
+      Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, nh);
+      for (std::size_t h = 0; h < static_cast<std::size_t>(nh); ++h) {
+        for (std::size_t ii = 0; ii < inf_modes.size(); ++ii) {
+          d(inf_modes[ii], h) =
+              a.at({{fdim.c_str(), k}, {"wave_direction", h}, {"influenced_dof", ii}});
+        }
+      }
+      target.push_back(std::move(d));
+    }
+  };
+  drift("mean_drift_far_field", db.mean_drift_far_field);
+  drift("mean_drift_near_field", db.mean_drift_near_field);
 
   // Statics: (influenced i, radiating j) is M(i, j).
   const auto statics = [&](const std::string& name, std::optional<Eigen::MatrixXd>& target) {

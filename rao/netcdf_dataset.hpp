@@ -29,6 +29,14 @@
 //   zero_frequency_added_mass, infinite_frequency_added_mass (radiating_dof, influenced_dof)
 //   Haskind_excitation_force (complex, omega, wave_direction, influenced_dof)
 //   RAO (complex, omega, wave_direction, radiating_dof), as capytaine.post_pro.rao orders it
+//   mean_drift_far_field, mean_drift_near_field (omega, wave_direction, influenced_dof): the
+//     unidirectional mean drift force per unit wave amplitude squared (N/m^2, N m/m^2), real
+//     (no complex dimension: a mean force), of HydroDatabase's tables of the same names (far
+//     field: momentum conservation, WAMIT .8, surge, sway and yaw only; near field: pressure
+//     integration, WAMIT .9); attributes `method` and `units_per_mode` say so. Capytaine's
+//     assemble_dataset writes no drift variable (its mean-drift code computes one from a
+//     dataset's Kochin functions) and BEMIO's readCAPYTAINE reads none: these names are
+//     hydrobem's, after the tables they hold (BEMIO calls them md_mc and md_pi).
 //   center_of_mass, center_of_buoyancy (xyz), displaced_volumes (xyz: WAMIT's VOLX, VOLY, VOLZ)
 //   global attribute length_scale (WAMIT's ULEN) and hydrobem_name.
 // The reader also accepts Capytaine files holding omega = 0 or omega = inf entries (Capytaine

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <complex>
-#include <cstdio>
+#include <functional>
 #include <numbers>
 #include <ostream>
 #include <string>
@@ -10,73 +10,24 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "rao/wamit_scaling.hpp"
+#include "rao/wamit_text.hpp"
 
 namespace hydrobem::rao {
 namespace {
 
+using wamit_text::wave_period;
+
 // WAMIT's ES14.6 widened to the requested digits: sign, d.ddddddE+XX and one separating blank.
 std::string real(double value, int digits) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%*.*E", digits + 7, digits - 1, value);
-  return buffer;
+  return wamit_text::e_format(value, digits + 7, digits);
 }
 
 std::string integer(std::size_t value) {
-  char buffer[24];
-  std::snprintf(buffer, sizeof buffer, "%6zu", value);
-  return buffer;
+  return wamit_text::i_format(static_cast<long long>(value), 6);
 }
-
-double period_of(double omega) { return 2.0 * std::numbers::pi / omega; }
 
 std::filesystem::path with_extension(const std::filesystem::path& prefix, const char* ext) {
   return std::filesystem::path(prefix.string() + ext);
-}
-
-void check(bool condition, const std::string& field, const std::string& message) {
-  if (!condition) throw InputError("", 0, field, message);
-}
-
-void check_square(const Eigen::MatrixXd& m, Eigen::Index n, const std::string& field) {
-  check(m.rows() == n && m.cols() == n, field,
-        "is " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()) + ", expected " +
-            std::to_string(n) + "x" + std::to_string(n));
-}
-
-void check_database(const HydroDatabase& db) {
-  const Eigen::Index n = db.modes;
-  check(n > 0, "modes", "must be > 0");
-  const std::size_t nf = db.omega.size();
-  for (double w : db.omega) check(std::isfinite(w) && w > 0.0, "omega", "must be finite and > 0");
-  check(db.added_mass.size() == nf && db.damping.size() == nf, "added_mass/damping",
-        "need one matrix per frequency");
-  for (std::size_t k = 0; k < nf; ++k) {
-    check_square(db.added_mass[k], n, "added_mass");
-    check_square(db.damping[k], n, "damping");
-  }
-  if (db.added_mass_zero) check_square(*db.added_mass_zero, n, "added_mass_zero");
-  if (db.added_mass_infinite) check_square(*db.added_mass_infinite, n, "added_mass_infinite");
-  if (db.restoring) check_square(*db.restoring, n, "restoring");
-  if (db.mass) check_square(*db.mass, n, "mass");
-  const auto nh = static_cast<Eigen::Index>(db.heading_deg.size());
-  for (const auto* table : {&db.mean_drift_far_field, &db.mean_drift_near_field}) {
-    if (table->empty()) continue;
-    check(table->size() == nf, "mean_drift", "needs one matrix per frequency");
-    for (const auto& d : *table) {
-      check(d.rows() == n && d.cols() == nh, "mean_drift",
-            "is " + std::to_string(d.rows()) + "x" + std::to_string(d.cols()) +
-                ", expected modes x headings = " + std::to_string(n) + "x" + std::to_string(nh));
-    }
-  }
-  for (const auto* table : {&db.excitation, &db.haskind, &db.froude_krylov, &db.scattering, &db.rao}) {
-    if (table->empty()) continue;
-    check(table->size() == nf, "excitation/rao", "need one matrix per frequency");
-    for (const auto& x : *table) {
-      check(x.rows() == n && x.cols() == nh, "excitation/rao",
-            "is " + std::to_string(x.rows()) + "x" + std::to_string(x.cols()) +
-                ", expected modes x headings = " + std::to_string(n) + "x" + std::to_string(nh));
-    }
-  }
 }
 
 void write_header(std::ostream& out, const std::filesystem::path& path) {
@@ -87,15 +38,7 @@ void write_header(std::ostream& out, const std::filesystem::path& path) {
 void write_radiation(const HydroDatabase& db, const std::filesystem::path& path,
                      const WamitWriteOptions& o, const WamitScaling& s) {
   const Eigen::Index n = db.modes;
-  // A pair is "zero by symmetry" when it is exactly zero at every frequency and in both limits.
-  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> keep =
-      Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(n, n, o.symmetric_zeros);
-  auto mark = [&](const Eigen::MatrixXd& m) { keep = keep.array() || (m.array() != 0.0); };
-  for (const auto& a : db.added_mass) mark(a);
-  for (const auto& b : db.damping) mark(b);
-  if (db.added_mass_zero) mark(*db.added_mass_zero);
-  if (db.added_mass_infinite) mark(*db.added_mass_infinite);
-
+  const wamit_text::PairMask keep = wamit_text::radiation_pairs(db, o.symmetric_zeros);
   write_file_atomically(path, [&](std::ostream& out) {
     if (o.header) write_header(out, path);
     auto limit_rows = [&](const Eigen::MatrixXd& a, double period) {
@@ -111,7 +54,7 @@ void write_radiation(const HydroDatabase& db, const std::filesystem::path& path,
     if (db.added_mass_zero) limit_rows(*db.added_mass_zero, -1.0);
     if (db.added_mass_infinite) limit_rows(*db.added_mass_infinite, 0.0);
     for (std::size_t k = 0; k < db.omega.size(); ++k) {
-      const std::string period = real(period_of(db.omega[k]), o.significant_digits);
+      const std::string period = real(wave_period(db.omega[k]), o.significant_digits);
       for (Eigen::Index i = 0; i < n; ++i) {
         for (Eigen::Index j = 0; j < n; ++j) {
           if (!keep(i, j)) continue;
@@ -127,27 +70,50 @@ void write_radiation(const HydroDatabase& db, const std::filesystem::path& path,
   });
 }
 
-void write_complex(const HydroDatabase& db, const std::vector<Eigen::MatrixXcd>& table,
-                   const std::filesystem::path& path, const WamitWriteOptions& o,
-                   const WamitScaling& s, bool motions) {
+// One row of a per-heading file, given its period and heading columns already formatted:
+// `row(out, k, h, i, period, beta)` writes the rest (or nothing, to leave the mode out).
+using HeadingRow = std::function<void(std::ostream&, std::size_t, std::size_t, std::size_t,
+                                      const std::string&, const std::string&)>;
+
+// The files WAMIT orders per period, then per heading, then per mode (.2 .3 .3fk .3sc .4 .8 .9).
+void write_heading_rows(const HydroDatabase& db, const std::filesystem::path& path,
+                        const WamitWriteOptions& o, const HeadingRow& row) {
   write_file_atomically(path, [&](std::ostream& out) {
     if (o.header) write_header(out, path);
     for (std::size_t k = 0; k < db.omega.size(); ++k) {
-      const std::string period = real(period_of(db.omega[k]), o.significant_digits);
+      const std::string period = real(wave_period(db.omega[k]), o.significant_digits);
       for (std::size_t h = 0; h < db.heading_deg.size(); ++h) {
         const std::string beta = real(db.heading_deg[h], o.significant_digits);
         for (std::size_t i = 0; i < static_cast<std::size_t>(db.modes); ++i) {
-          const double factor = motions ? motion_factor(s, i) : excitation_factor(s, i);
-          const std::complex<double> x =
-              table[k](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(h)) / factor;
-          out << period << beta << integer(i + 1) << real(std::abs(x), o.significant_digits)
-              << real(std::arg(x) * 180.0 / std::numbers::pi, o.significant_digits)
-              << real(x.real(), o.significant_digits) << real(x.imag(), o.significant_digits)
-              << '\n';
+          row(out, k, h, i, period, beta);
         }
       }
     }
   });
+}
+
+// The columns I |X| phase(deg) Re Im of a complex value.
+void write_complex_columns(std::ostream& out, std::size_t mode, std::complex<double> x,
+                           int digits) {
+  out << integer(mode + 1) << real(std::abs(x), digits)
+      << real(std::arg(x) * 180.0 / std::numbers::pi, digits) << real(x.real(), digits)
+      << real(x.imag(), digits) << '\n';
+}
+
+void write_complex(const HydroDatabase& db, const std::vector<Eigen::MatrixXcd>& table,
+                   const std::filesystem::path& path, const WamitWriteOptions& o,
+                   const WamitScaling& s, bool motions) {
+  write_heading_rows(db, path, o,
+                     [&](std::ostream& out, std::size_t k, std::size_t h, std::size_t i,
+                         const std::string& period, const std::string& beta) {
+                       const double factor =
+                           motions ? motion_factor(s, i) : excitation_factor(s, i);
+                       const auto ei = static_cast<Eigen::Index>(i);
+                       const auto eh = static_cast<Eigen::Index>(h);
+                       out << period << beta;
+                       write_complex_columns(out, i, table[k](ei, eh) / factor,
+                                             o.significant_digits);
+                     });
 }
 
 // Mean drift, unidirectional: PER BETA BETA I |F| phase Re Im with Im = 0 (the mean force is
@@ -155,23 +121,16 @@ void write_complex(const HydroDatabase& db, const std::vector<Eigen::MatrixXcd>&
 void write_mean_drift(const HydroDatabase& db, const std::vector<Eigen::MatrixXd>& table,
                       const std::filesystem::path& path, const WamitWriteOptions& o,
                       const WamitScaling& s, bool horizontal_only) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    if (o.header) write_header(out, path);
-    for (std::size_t k = 0; k < db.omega.size(); ++k) {
-      const std::string period = real(period_of(db.omega[k]), o.significant_digits);
-      for (std::size_t h = 0; h < db.heading_deg.size(); ++h) {
-        const std::string beta = real(db.heading_deg[h], o.significant_digits);
-        for (std::size_t i = 0; i < static_cast<std::size_t>(db.modes); ++i) {
-          if (horizontal_only && i % 6 != 0 && i % 6 != 1 && i % 6 != 5) continue;
-          const double f =
-              table[k](static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(h)) / mean_drift_factor(s, i);
-          out << period << beta << beta << integer(i + 1) << real(std::abs(f), o.significant_digits)
-              << real(f < 0.0 ? 180.0 : 0.0, o.significant_digits) << real(f, o.significant_digits)
-              << real(0.0, o.significant_digits) << '\n';
-        }
-      }
-    }
-  });
+  write_heading_rows(db, path, o,
+                     [&](std::ostream& out, std::size_t k, std::size_t h, std::size_t i,
+                         const std::string& period, const std::string& beta) {
+                       if (horizontal_only && i % 6 != 0 && i % 6 != 1 && i % 6 != 5) return;
+                       const double f = table[k](static_cast<Eigen::Index>(i),
+                                                 static_cast<Eigen::Index>(h)) /
+                                        mean_drift_factor(s, i);
+                       out << period << beta << beta;
+                       write_complex_columns(out, i, f, o.significant_digits);
+                     });
 }
 
 void write_restoring(const HydroDatabase& db, const std::filesystem::path& path,
@@ -243,7 +202,7 @@ void WamitWriteOptions::validate() const {
 void write_wamit_tables(const HydroDatabase& db, const std::filesystem::path& prefix,
                         const WamitWriteOptions& options) {
   options.validate();
-  check_database(db);
+  wamit_text::require_consistent(db);
   const WamitScaling s{db.rho, db.g, db.length_scale};
   s.validate();
   write_radiation(db, with_extension(prefix, ".1"), options, s);

@@ -3,8 +3,8 @@
 // memory, the forcing, the external forces, the run and its output. Every key is checked:
 // unknown keys and wrong types are InputErrors naming the file, the line and the dotted key.
 //
-//   [tables]      prefix (WAMIT files, relative to this file), rho, g, length (ULEN), depth (m;
-//                 WAMIT's numeric files do not carry it: absent = infinite)
+//   [tables]      prefix (WAMIT files, relative to this file), rho, g, length (ULEN), depth (m or
+//                 "infinite"; WAMIT's numeric files do not carry it: absent = infinite)
 //   [body]        mass, center_of_gravity [3], radii_of_gyration [3] or [[3x3]] (about the origin,
 //                 WAMIT's XPRDCT), or mass_matrix [[6x6]]; restoring_vcg: the VCG the table's .hst
 //                 was computed with, the difference adds -m g (z_g - VCG) to C44 and C55
@@ -19,6 +19,9 @@
 //                   peak_period, gamma, heading, omega_min, omega_max, component_count, seed
 //                 record: file (CSV t, eta; uniform), gauge [x, y], heading
 //                 force: file (CSV t, F1..F6; uniform)
+//   [external_force]  file (CSV t, F1..F6 in N and N m, uniform step; the format of [waves]
+//                 type = "force"): a force ADDED to whatever [waves] gives, interpolated linearly
+//                 like the force input; it must cover the whole run
 //   [damping]     linear [6], quadratic [6]              (the seed paper's eqs. 5-6)
 //   [springs]     stiffness [6] (diagonal) or [[6x6]]
 //   [[mooring]]   name, anchor [3], fairlead [3], stiffness, pretension
@@ -76,6 +79,7 @@ struct SimulationFile {
   StepperOptions stepper;
   WaveInput waves;
   ExternalForces external;
+  std::filesystem::path external_force_file;  // [external_force] file (absolute); empty = none
   std::optional<DriftInput> drift;         // absent = no drift force
   std::filesystem::path output;            // absolute; empty = none
   std::filesystem::path plots;             // absolute prefix of the SVG plots; empty = none

@@ -1,5 +1,6 @@
 #include "timedomain/simulation_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -90,6 +91,37 @@ WaveForces build_wave_forces(const SimulationFile& sim, const rao::HydroDatabase
   return forces;
 }
 
+// Throws InputError(file, 0, key) unless `force` covers the run, 0..end s (to 1e-9 steps).
+void require_coverage(const ForceSeries& force, double end, double dt, const SimulationFile& sim, const std::string& key,
+                      const std::string& what) {
+  if (force.start <= 1e-9 * dt && force.end() >= end - 1e-9 * dt) return;
+  std::ostringstream m;
+  m << what << " covers " << force.start << ".." << force.end() << " s but the simulation runs over 0.." << end << " s";
+  throw InputError(sim.path.string(), 0, key, m.str());
+}
+
+// The waves' force (null: none) plus [external_force], sampled on the stepper's half-step grid
+// 0, dt/2, ..., end. The stepper evaluates the force at t, t + dt/2 and t + dt only, so sampling
+// there keeps each series' own linear interpolation (force_series.hpp) at every point it uses.
+ForceSeries with_external_force(const SimulationFile& sim, const ForceSeries* waves) {
+  const ForceSeries external = read_force_series_csv(sim.external_force_file);
+  const double dt = sim.stepper.time_step;
+  const auto steps = static_cast<Eigen::Index>(std::llround(sim.stepper.duration / dt));
+  const double end = static_cast<double>(steps) * dt;
+  require_coverage(external, end, dt, sim, "external_force.file", "the force of " + sim.external_force_file.string());
+  if (waves) require_coverage(*waves, end, dt, sim, "waves", "the excitation");
+  // Covered to 1e-9 steps: a time past an end by round-off takes the end's value.
+  const auto sample = [](const ForceSeries& force, double t) { return force.at(std::clamp(t, force.start, force.end())); };
+  ForceSeries sum;
+  sum.step = 0.5 * dt;
+  sum.values.resize(6, 2 * steps + 1);
+  for (Eigen::Index k = 0; k < sum.values.cols(); ++k) {
+    const double t = static_cast<double>(k) * sum.step;
+    sum.values.col(k) = sample(external, t) + (waves ? sample(*waves, t) : Vector6d::Zero());
+  }
+  return sum;
+}
+
 }  // namespace
 
 SimulationRun run_simulation(const SimulationFile& sim) {
@@ -124,8 +156,11 @@ SimulationRun run_simulation(const SimulationFile& sim) {
     excitation.values += forces.drift.values;
     run.drift = std::move(forces.drift);
   }
+  const bool has_waves = sim.waves.kind != WaveInputKind::None;
+  if (!sim.external_force_file.empty()) excitation = with_external_force(sim, has_waves ? &excitation : nullptr);
+  const bool forced = has_waves || !sim.external_force_file.empty();
   try {
-    run.result = simulate(run.body, sim.external, sim.waves.kind == WaveInputKind::None ? nullptr : &excitation, sim.stepper);
+    run.result = simulate(run.body, sim.external, forced ? &excitation : nullptr, sim.stepper);
   } catch (const InputError& error) {
     if (!error.file().empty()) throw;
     throw InputError(sim.path.string(), 0, error.field(), error.message());

@@ -1,8 +1,8 @@
 #pragma once
 // One simulation from a parsed simulation file: read the tables, build the radiation memory and
 // its state-space model, assemble the body (M, A_inf, C), build the excitation (first order,
-// plus the second-order drift on the same grid when [drift] is given), step, and keep
-// every warning (as data, in the order they arose) for the caller to show.
+// plus the second-order drift on the same grid when [drift] is given, plus the [external_force]
+// series), step, and keep every warning (as data, in the order they arose) for the caller to show.
 #include <filesystem>
 #include <string>
 #include <vector>

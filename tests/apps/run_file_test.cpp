@@ -42,19 +42,55 @@ std::filesystem::path write_run_file(const std::filesystem::path& folder, int li
   return path;
 }
 
-// Solving the run file with line `line` replaced by `text` fails with exit code 1, a message
-// that starts with "bad.toml:LINE: KEY: " and contains `rule`, and writes no output folder.
-void expect_rejected(int line, const std::string& text, const std::string& key,
-                     const std::string& rule) {
+// One bad run file: line `line` of the valid one replaced by `text` (which may span lines);
+// the error names `key` at `reported_line` and contains `rule`.
+struct BadRunFile {
+  const char* name;  // the test's name
+  int line;
+  const char* text;
+  int reported_line;
+  const char* key;
+  const char* rule;
+};
+
+const BadRunFile kBadRunFiles[] = {
+    {"UnknownKey", 6, "depht = 10.0", 6, "environment.depht", "unknown key"},
+    {"NegativeDepth", 6, "depth = -3.0", 6, "environment.depth", "must be > 0 m"},
+    {"EmptyFrequencyList", 9, "values = []", 9, "frequencies.values", "must not be empty"},
+    {"FractionalFrequencyCount", 9, "start = 1.0\nstop = 2.0\ncount = 2.5", 11, "frequencies.count",
+     "must be a whole number >= 1"},
+    {"HeadingOutOfRange", 11, "values = [0.0, 400.0]", 11, "headings.values", "outside [-360, 360]"},
+    {"MissingMeshFile", 3, "file = \"nowhere.gdf\"", 3, "mesh.file", "no such file"},
+    {"WrongType", 4, "panels = \"many\"", 4, "mesh.panels", "must be a number, not a string"},
+    {"UnknownGenerator", 3, "generator = \"submarine\"", 3, "mesh.generator", "submarine"},
+    {"DimensionOfAnotherGenerator", 4, "length = 3.0", 4, "mesh.length", "not a dimension of the hemisphere"},
+    {"NegativeMass", 11, "values = [0.0]\n[mass]\nmass = -5.0", 13, "mass.mass", "must be > 0 kg"},
+    {"CentreOfGravityOfTwoNumbers", 11, "values = [0.0]\n[mass]\ncog = [0.0, 1.0]", 13, "mass.cog",
+     "must have 3 numbers, not 2"},
+    {"StiffnessMatrixWithTooFewRows", 11, "values = [0.0]\n[stiffness]\nexternal = [[1, 2]]", 13,
+     "stiffness.external", "6 rows of 6 numbers"},
+    {"UnknownOutputFormat", 11, "values = [0.0]\n[output]\nformats = [\"csv\", \"pdf\"]", 13, "output.formats",
+     "\"pdf\" is not one of"},
+};
+
+class RunFileRejects : public testing::TestWithParam<BadRunFile> {};
+
+// Solving the bad run file fails with exit code 1, a message that starts with
+// "bad.toml:LINE: KEY: " and contains the rule, and writes no output folder.
+TEST_P(RunFileRejects, ABadValueNamingTheFileTheLineAndTheKey) {
+  const BadRunFile& bad = GetParam();
   const auto folder = scratch_folder();
-  const auto path = write_run_file(folder, line, text);
+  const auto path = write_run_file(folder, bad.line, bad.text);
   const CommandResult r = run_hydrobem("solve --quiet \"" + path.string() + "\"", folder);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  const std::string where = path.string() + ":" + std::to_string(line) + ": " + key + ": ";
+  const std::string where = path.string() + ":" + std::to_string(bad.reported_line) + ": " + bad.key + ": ";
   EXPECT_NE(r.err.find(where), std::string::npos) << "expected '" << where << "' in: " << r.err;
-  EXPECT_NE(r.err.find(rule), std::string::npos) << "expected '" << rule << "' in: " << r.err;
+  EXPECT_NE(r.err.find(bad.rule), std::string::npos) << "expected '" << bad.rule << "' in: " << r.err;
   EXPECT_FALSE(std::filesystem::exists(folder / "results"));
 }
+
+INSTANTIATE_TEST_SUITE_P(RunFile, RunFileRejects, testing::ValuesIn(kBadRunFiles),
+                         [](const testing::TestParamInfo<BadRunFile>& info) { return std::string(info.param.name); });
 
 TEST(RunFile, ValidRunFileReadsWithItsFrequenciesInRadiansPerSecond) {
   const auto folder = scratch_folder();
@@ -86,34 +122,6 @@ TEST(RunFile, HertzAndPeriodRangesBecomeAscendingOmega) {
   ASSERT_EQ(period.omega.size(), 3u);
   EXPECT_NEAR(period.omega[0], 2.0 * std::numbers::pi / 10.0, kRoundOff);
   EXPECT_NEAR(period.omega[2], 2.0 * std::numbers::pi / 2.0, kRoundOff);
-}
-
-TEST(RunFile, UnknownKeyIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(6, "depht = 10.0", "environment.depht", "unknown key");
-}
-
-TEST(RunFile, NegativeDepthIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(6, "depth = -3.0", "environment.depth", "must be > 0 m");
-}
-
-TEST(RunFile, EmptyFrequencyListIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(9, "values = []", "frequencies.values", "must not be empty");
-}
-
-TEST(RunFile, HeadingOutOfRangeIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(11, "values = [0.0, 400.0]", "headings.values", "outside [-360, 360]");
-}
-
-TEST(RunFile, MissingMeshFileIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(3, "file = \"nowhere.gdf\"", "mesh.file", "no such file");
-}
-
-TEST(RunFile, WrongTypeIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(4, "panels = \"many\"", "mesh.panels", "must be a number, not a string");
-}
-
-TEST(RunFile, UnknownGeneratorIsAnErrorNamingTheKeyAndItsLine) {
-  expect_rejected(3, "generator = \"submarine\"", "mesh.generator", "submarine");
 }
 
 TEST(RunFile, RunFileWithoutMeshIsAnErrorNamingTheMeshTable) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "tests/core/input_error_of.hpp"
 
 namespace hydrobem::experiments::testing {
 
@@ -96,14 +97,6 @@ class ExperimentFolder {
 };
 
 // The InputError `action` throws (a test failure when it throws none).
-inline InputError input_error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no InputError was thrown";
-  return InputError("", 0, "", "");
-}
+using hydrobem::test::input_error_of;
 
 }  // namespace hydrobem::experiments::testing

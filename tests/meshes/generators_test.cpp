@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "meshes/hydrostatics.hpp"
@@ -56,25 +59,27 @@ double worst_quad_aspect(const Mesh& mesh) {
   return worst;
 }
 
-TEST(Generators, HemisphereHitsTargetCountsAndIsAClosedOutwardSurface) {
-  for (std::size_t target : {100u, 400u, 1000u, 2500u, 6748u}) {
+TEST(Generators, HemisphereAndCylinderHitTargetCountsAndAreClosedOutwardSurfaces) {
+  const auto hemisphere = [](std::size_t panels) {
     HemisphereOptions o;
-    o.panels = target;
-    const Mesh mesh = generate_hemisphere(o);
-    expect_count_near(mesh, target);
-    expect_wetted_surface(mesh);
-  }
-}
-
-TEST(Generators, CylinderHitsTargetCountsAndIsAClosedOutwardSurface) {
-  for (std::size_t target : {300u, 1000u, 2000u, 5000u}) {
+    o.panels = panels;
+    return generate_hemisphere(o);
+  };
+  const auto cylinder = [](std::size_t panels) {
     CylinderOptions o;
     o.radius = 0.35;
     o.draft = 0.63;
-    o.panels = target;
-    const Mesh mesh = generate_cylinder(o);
-    expect_count_near(mesh, target);
-    expect_wetted_surface(mesh);
+    o.panels = panels;
+    return generate_cylinder(o);
+  };
+  const std::pair<std::function<Mesh(std::size_t)>, std::vector<std::size_t>> bodies[] = {
+      {hemisphere, {100, 400, 1000, 2500, 6748}}, {cylinder, {300, 1000, 2000, 5000}}};
+  for (const auto& [generate, targets] : bodies) {
+    for (std::size_t target : targets) {
+      const Mesh mesh = generate(target);
+      expect_count_near(mesh, target);
+      expect_wetted_surface(mesh);
+    }
   }
 }
 

@@ -294,13 +294,17 @@ TEST(NetcdfDataset, TotalExcitationAloneGetsBemioPlaceholdersThatSumToIt) {
   fs::remove_all(path.parent_path());
 }
 
-TEST(NetcdfDataset, HemisphereWamitTablesSurviveTheRoundTripThroughNetcdf) {
+TEST(NetcdfDataset, HemisphereWamitTablesAndMeanDriftSurviveTheRoundTripThroughNetcdf) {
   const HydroDatabase wamit =
       read_wamit_tables(kData / "01_hemisphere_R1_deep_quarter/sphere", {1025.0, 9.80665, 1.0});
   ASSERT_FALSE(wamit.excitation.empty());
+  ASSERT_FALSE(wamit.mean_drift_far_field.empty());  // sphere.8
+  ASSERT_FALSE(wamit.mean_drift_near_field.empty());  // sphere.9
   const fs::path path = scratch_folder("hemisphere") / "sphere.nc";
   write_netcdf(wamit, path);
-  expect_identical(wamit, read_netcdf(path));
+  const HydroDatabase back = read_netcdf(path);
+  expect_identical(wamit, back);
+  table_checks::expect_same_drift_tables(wamit, back);
   fs::remove_all(path.parent_path());
 }
 

@@ -6,14 +6,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "python_reader.hpp"
 #include "rao/netcdf_dataset.hpp"
 #include "rao/wamit_reader.hpp"
 
@@ -22,38 +22,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The Debian interpreter, which has the Debian xarray (a python3 first on PATH may not).
-const char* const kPython = "/usr/bin/python3";
 // Values pass through text as repr() of doubles: exact; allow the last place for safety.
 constexpr double kRelativeTolerance = 1e-14;
 
-bool xarray_available() {
-  const std::string command = std::string(kPython) + " -c 'import xarray, netCDF4' 2>/dev/null";
-  return fs::exists(kPython) && std::system(command.c_str()) == 0;
+bool xarray_available() { return test_python::available("xarray, netCDF4"); }
+
+// The hemisphere's WAMIT tables (with their .8 and .9 mean drift) written as our dataset and read
+// back by tests/rao/read_like_bemio.py.
+nlohmann::json hemisphere_read_like_bemio(HydroDatabase& db) {
+  const fs::path data = fs::path(HYDROBEM_TEST_DATA);
+  db = read_wamit_tables(data / "wamit/01_hemisphere_R1_deep_quarter/sphere",
+                         {1025.0, 9.80665, 1.0});
+  const fs::path file = fs::temp_directory_path() / "hydrobem_netcdf_xarray_sphere.nc";
+  write_netcdf(db, file);
+  const std::string out =
+      test_python::run(data.parent_path() / "rao" / "read_like_bemio.py", file.string());
+  fs::remove(file);
+  EXPECT_FALSE(out.empty()) << "the Python reader printed nothing";
+  return nlohmann::json::parse(out);
 }
 
-std::string run(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  char buffer[4096];
-  while (pipe && std::fgets(buffer, sizeof buffer, pipe.get())) out += buffer;
-  return out;
+void expect_near(double got, double want) {
+  EXPECT_NEAR(got, want, kRelativeTolerance * std::max(1.0, std::abs(want)));
 }
 
 TEST(NetcdfXarray, HemisphereDatasetOpensInXarrayWithEveryVariableBemioNeedsAndTheSameNumbers) {
   if (!xarray_available()) GTEST_SKIP() << "python3-xarray / python3-netcdf4 not installed";
-  const fs::path data = fs::path(HYDROBEM_TEST_DATA);
-  const HydroDatabase db = read_wamit_tables(data / "wamit/01_hemisphere_R1_deep_quarter/sphere",
-                                             {1025.0, 9.80665, 1.0});
-  const fs::path folder = fs::temp_directory_path() / "hydrobem_netcdf_xarray";
-  fs::create_directories(folder);
-  const fs::path file = folder / "sphere.nc";
-  write_netcdf(db, file);
-
-  const fs::path script = data.parent_path() / "rao" / "read_like_bemio.py";
-  const std::string out = run(std::string(kPython) + " " + script.string() + " " + file.string());
-  ASSERT_FALSE(out.empty()) << "the Python reader printed nothing";
-  const auto json = nlohmann::json::parse(out);
+  HydroDatabase db;
+  const auto json = hemisphere_read_like_bemio(db);
 
   EXPECT_TRUE(json["missing"].empty()) << json["missing"].dump();
   EXPECT_EQ(json["complex"], (nlohmann::json{"re", "im"}));
@@ -63,17 +59,35 @@ TEST(NetcdfXarray, HemisphereDatasetOpensInXarrayWithEveryVariableBemioNeedsAndT
   EXPECT_EQ(json["water_depth"], "inf");  // deep water, stored as Capytaine stores it
   ASSERT_EQ(json["omega"].size(), db.omega.size());
   for (std::size_t k = 0; k < db.omega.size(); ++k) {
-    const auto near = [](double got, double want) {
-      EXPECT_NEAR(got, want, kRelativeTolerance * std::max(1.0, std::abs(want)));
-    };
-    near(json["omega"][k].get<double>(), db.omega[k]);
-    near(json["a33"][k].get<double>(), db.added_mass[k](2, 2));
-    near(json["b11"][k].get<double>(), db.damping[k](0, 0));
+    expect_near(json["omega"][k].get<double>(), db.omega[k]);
+    expect_near(json["a33"][k].get<double>(), db.added_mass[k](2, 2));
+    expect_near(json["b11"][k].get<double>(), db.damping[k](0, 0));
     // Capytaine's time factor e^{-iwt}: the complex conjugate of ours.
-    near(json["x3_re"][k].get<double>(), db.excitation[k](2, 0).real());
-    near(json["x3_im"][k].get<double>(), -db.excitation[k](2, 0).imag());
+    expect_near(json["x3_re"][k].get<double>(), db.excitation[k](2, 0).real());
+    expect_near(json["x3_im"][k].get<double>(), -db.excitation[k](2, 0).imag());
   }
-  fs::remove_all(folder);
+}
+
+TEST(NetcdfXarray, MeanDriftOfTheHemisphereOpensInXarrayAlongOmegaHeadingAndMode) {
+  if (!xarray_available()) GTEST_SKIP() << "python3-xarray / python3-netcdf4 not installed";
+  HydroDatabase db;
+  const auto json = hemisphere_read_like_bemio(db);
+  ASSERT_FALSE(db.mean_drift_far_field.empty());
+  ASSERT_FALSE(db.mean_drift_near_field.empty());
+  const std::pair<const char*, const std::vector<Eigen::MatrixXd>*> tables[] = {
+      {"mean_drift_far_field", &db.mean_drift_far_field},
+      {"mean_drift_near_field", &db.mean_drift_near_field}};
+  for (const auto& [name, table] : tables) {
+    const auto& drift = json["drift"][name];
+    ASSERT_TRUE(drift.is_object()) << name << " is not in the dataset";
+    EXPECT_EQ(drift["dims"], (nlohmann::json{"omega", "wave_direction", "influenced_dof"}));
+    ASSERT_EQ(drift["surge"].size(), db.omega.size());
+    for (std::size_t k = 0; k < db.omega.size(); ++k) {
+      // Real mean forces, no conjugation: the same numbers as the database's.
+      expect_near(drift["surge"][k].get<double>(), (*table)[k](0, 0));
+      expect_near(drift["heave"][k].get<double>(), (*table)[k](2, 0));
+    }
+  }
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 """Opens a hydrobem NetCDF dataset with xarray, as a Python user would, and reads it the way
 WEC-Sim's BEMIO (readCAPYTAINE.m) does: the variables BEMIO requires, the dimension names it
 looks up, and the complex encoding (a `complex` dimension labelled re, im; Capytaine's e^{-iwt}).
-Prints one JSON object with the values the C++ test compares against its database.
+Also reads hydrobem's mean-drift variables when present. Prints one JSON object with the values
+the C++ tests compare against their database.
 Usage: python3 read_like_bemio.py FILE.nc"""
 import json
 import sys
@@ -19,7 +20,18 @@ complex_labels = [str(c) for c in ds["complex"].values]
 force = ds["diffraction_force"] + ds["Froude_Krylov_force"]
 excitation = force.sel(complex="re") + 1j * force.sel(complex="im")
 heave = excitation.sel(influenced_dof="Heave").isel(wave_direction=0)
+# hydrobem's mean drift (rao/netcdf_dataset.hpp): real, (omega, wave_direction, influenced_dof).
+drift = {}
+for name in ("mean_drift_far_field", "mean_drift_near_field"):
+    if name in ds.variables:
+        d = ds[name].isel(wave_direction=0)
+        drift[name] = {
+            "dims": list(ds[name].dims),
+            "surge": [float(x) for x in d.sel(influenced_dof="Surge").values],
+            "heave": [float(x) for x in d.sel(influenced_dof="Heave").values],
+        }
 print(json.dumps({
+    "drift": drift,
     "missing": missing,
     "complex": complex_labels,
     "added_mass_dims": list(ds["added_mass"].dims),

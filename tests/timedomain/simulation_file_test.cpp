@@ -2,13 +2,13 @@
 // before any step is taken.
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "tests/core/input_error_of.hpp"
 #include "timedomain/simulation_file.hpp"
 #include "timedomain/simulation_run.hpp"
 #include "timedomain/time_series_plots.hpp"
@@ -18,15 +18,7 @@ namespace {
 
 const std::filesystem::path kFiles = std::filesystem::path(HYDROBEM_TEST_DATA) / "timedomain";
 
-InputError error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& error) {
-    return error;
-  }
-  ADD_FAILURE() << "no InputError";
-  return InputError("", 0, "", "");
-}
+using test::input_error_of;
 
 TEST(SimulationFile, RunsAMooredCylinderInARegularWaveAndWritesTheTimeSeries) {
   SimulationFile sim = read_simulation_file(kFiles / "cylinder_regular.toml");
@@ -107,20 +99,20 @@ TEST(SimulationFile, RejectsDriftWithoutWavesNamingTheKey) {
   text.replace(text.find("type = \"regular\""), 16, "type = \"none\"   ");
   text.erase(text.find("amplitude"), text.find("[drift]") - text.find("amplitude"));
   std::ofstream(file) << text;
-  const InputError e = error_of([&] { read_simulation_file(file); });
+  const InputError e = input_error_of([&] { read_simulation_file(file); });
   EXPECT_EQ(e.field(), "drift");
   EXPECT_NE(e.message().find("needs [waves]"), std::string::npos) << e.what();
   std::filesystem::remove(file);
 }
 
 TEST(SimulationFile, RejectsAnUnknownKeyNamingItsLine) {
-  const InputError e = error_of([] { read_simulation_file(kFiles / "unknown_key.toml"); });
+  const InputError e = input_error_of([] { read_simulation_file(kFiles / "unknown_key.toml"); });
   EXPECT_EQ(e.field(), "simulation.time_stpe");
   EXPECT_EQ(e.line(), 11);
 }
 
 TEST(SimulationFile, RejectsAWrongTypeNamingItsLine) {
-  const InputError e = error_of([] { read_simulation_file(kFiles / "wrong_type.toml"); });
+  const InputError e = input_error_of([] { read_simulation_file(kFiles / "wrong_type.toml"); });
   EXPECT_EQ(e.field(), "body.mass");
   EXPECT_EQ(e.line(), 5);
   EXPECT_NE(e.message().find("must be a number, not a string"), std::string::npos);
@@ -128,14 +120,14 @@ TEST(SimulationFile, RejectsAWrongTypeNamingItsLine) {
 
 TEST(SimulationFile, RejectsAMissingTableBeforeAnyStep) {
   const SimulationFile sim = read_simulation_file(kFiles / "missing_table.toml");
-  const InputError e = error_of([&] { run_simulation(sim); });
+  const InputError e = input_error_of([&] { run_simulation(sim); });
   EXPECT_EQ(e.field(), "tables.prefix");
   EXPECT_NE(e.message().find("none.1"), std::string::npos) << e.what();
 }
 
 TEST(SimulationFile, RejectsATimeStepTooLargeForStabilityBeforeAnyStep) {
   const SimulationFile sim = read_simulation_file(kFiles / "cylinder_decay_bad_step.toml");
-  const InputError e = error_of([&] { run_simulation(sim); });
+  const InputError e = input_error_of([&] { run_simulation(sim); });
   EXPECT_EQ(e.field(), "simulation.time_step");
   EXPECT_NE(e.message().find("stable"), std::string::npos) << e.what();
 }

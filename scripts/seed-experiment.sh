@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The seed experiment end to end (seed/passing-ship-paper.txt, docs/passing-ship.md), from the
+# repository root with the program scripts/build.sh built:
+#
+#   bash scripts/seed-experiment.sh                 # about 10 minutes on 2 cores
+#   bash scripts/seed-experiment.sh --convergence   # also the seed's Figure 8 (much longer)
+#
+# 1. tables over the wake's headings  hydrobem solve cases/esso-osaka/wake-headings.toml
+#                                     (skipped when results/esso_osaka_wake.1 is newer than the file)
+# 2. the Aurora's wake and suction    hydrobem wake cases/esso-osaka/passing-ship.toml
+# 3. the seed-like experiment         hydrobem synthesize cases/esso-osaka/seed-synthesis.toml
+#                                     T01-T10, gauge S1, six motions, 25 Hz, the directional truth
+# 4. the seed's analysis of that folder, into cases/esso-osaka/results/seed-analysis/:
+#      replay/    S1 and roll/pitch, measured against the long-crested replay at 240/250/260 deg
+#                 (Figures 5-7), misfit.csv per run, heading and band (0-1.5, 1.5-5 Hz); in the
+#                 frequency domain, the stepper's exact linear counterpart (no viscous damping here)
+#      rao/       amplitude spectra of S1, roll, pitch of T01-T10 in 0-1.5 and 1.5-5 Hz
+#                 (Figures 9-11); RAOs from the 10 largest DFT values and the pooled H1 against the
+#                 computed RAOs at 240-260 deg (Figures 12-13)
+#      diagnosis.json, diagnosis/   hydrobem diagnose, when the program has it
+#    Figure 8 (roll RAO against panel count): --convergence runs hydrobem convergence.
+# Environment: HYDROBEM = the program (default build/apps/hydrobem).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+hydrobem=${HYDROBEM:-build/apps/hydrobem}
+case_dir=cases/esso-osaka
+results=$case_dir/results
+analysis=$results/seed-analysis
+convergence=false
+for arg in "$@"; do
+  case $arg in
+    --convergence) convergence=true ;;
+    *) echo "usage: $0 [--convergence]" >&2; exit 2 ;;
+  esac
+done
+[[ -x $hydrobem ]] || { echo "error: $hydrobem not found: run scripts/build.sh first" >&2; exit 1; }
+step() { echo "== $(date +%T) $*"; }
+
+if [[ ! $results/esso_osaka_wake.1 -nt $case_dir/wake-headings.toml ]]; then
+  step "1/5 tables at 180-270 deg (hydrobem solve $case_dir/wake-headings.toml)"
+  "$hydrobem" solve $case_dir/wake-headings.toml --quiet
+else
+  step "1/5 tables at 180-270 deg: $results/esso_osaka_wake.* are up to date"
+fi
+
+step "2/5 the Aurora's wake and suction (hydrobem wake $case_dir/passing-ship.toml)"
+"$hydrobem" wake $case_dir/passing-ship.toml --quiet
+
+step "3/5 the seed-like experiment T01-T10 (hydrobem synthesize $case_dir/seed-synthesis.toml)"
+"$hydrobem" synthesize $case_dir/seed-synthesis.toml --quiet
+
+step "4/5 the seed's analysis: replay at 240/250/260 deg, spectra, RAOs from records"
+mkdir -p $analysis
+"$hydrobem" replay $results/seed-experiment --method frequency --heading 250 --heading-spread 10 --band-edges 0,1.5,5 \
+  -o $analysis/replay --json > $analysis/replay.json
+"$hydrobem" rao-from-records $results/seed-experiment --heading 250 --heading-range 10 \
+  -o $analysis/rao --json > $analysis/rao.json
+if "$hydrobem" diagnose --help > /dev/null 2>&1; then
+  "$hydrobem" diagnose $results/seed-experiment --json $analysis/diagnosis.json --report $analysis/diagnosis --quiet
+  echo "diagnosis: $(grep -o '"cause": *"[a-z_]*"' $analysis/diagnosis.json | head -1)"
+fi
+
+if $convergence; then
+  step "5/5 Figure 8: roll RAO against panel count (hydrobem convergence)"
+  "$hydrobem" convergence $case_dir/run.toml --panels 1000,2000,4000,6748
+else
+  step "5/5 Figure 8 skipped (--convergence runs it)"
+fi
+
+# The finding: the long-crested replay against the directional truth, mean over T01-T10.
+echo "replay from S1 against the directional truth (mean of T01-T10):"
+awk -F, '!/^#/ && $1 != "run" && ($3 == "roll" || $3 == "pitch") {
+           key = $3 " at " $4 " deg"; n[key]++; e[key] += $5; a[key] += $7 }
+         END { for (k in n) printf "  %-18s NRMSE %6.2f   simulated/measured amplitude %6.2f\n", k, e[k] / n[k], a[k] / n[k] }' \
+  $analysis/replay/misfit.csv | sort
+echo "wrote $analysis/"
