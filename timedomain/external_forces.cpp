@@ -11,10 +11,6 @@
 namespace hydrobem::timedomain {
 namespace {
 
-void require(bool ok, const std::string& field, double value, const std::string& rule) {
-  require_option(ok, field, value, rule);
-}
-
 Vector6d point_force(const Vector6d& x, const Eigen::Vector3d& position, const Eigen::Vector3d& force) {
   Vector6d f;
   f.head<3>() = force;
@@ -53,26 +49,26 @@ Eigen::Vector3d body_point_position(const Vector6d& x, const Eigen::Vector3d& p,
 
 void ExternalForces::validate() const {
   for (int i = 0; i < 6; ++i) {
-    require(damping.linear[i] >= 0.0, "damping.linear[" + std::to_string(i + 1) + "]", damping.linear[i], "must be >= 0");
-    require(damping.quadratic[i] >= 0.0, "damping.quadratic[" + std::to_string(i + 1) + "]", damping.quadratic[i], "must be >= 0");
+    require_option(damping.linear[i] >= 0.0, "damping.linear[" + std::to_string(i + 1) + "]", damping.linear[i], "must be >= 0");
+    require_option(damping.quadratic[i] >= 0.0, "damping.quadratic[" + std::to_string(i + 1) + "]", damping.quadratic[i], "must be >= 0");
   }
-  require(springs.allFinite(), "springs.stiffness", springs.cwiseAbs().maxCoeff(), "must be finite");
+  require_option(springs.allFinite(), "springs.stiffness", springs.cwiseAbs().maxCoeff(), "must be finite");
   for (std::size_t k = 0; k < lines.size(); ++k) {
     const std::string field = "mooring[" + std::to_string(k + 1) + "]";
-    require(lines[k].stiffness >= 0.0, field + ".stiffness", lines[k].stiffness, "must be >= 0 N/m");
-    require(lines[k].pretension >= 0.0, field + ".pretension", lines[k].pretension, "must be >= 0 N");
+    require_option(lines[k].stiffness >= 0.0, field + ".stiffness", lines[k].stiffness, "must be >= 0 N/m");
+    require_option(lines[k].pretension >= 0.0, field + ".pretension", lines[k].pretension, "must be >= 0 N");
     const double length = (lines[k].anchor - lines[k].fairlead).norm();
-    require(length > 0.0, field + ".anchor", length, "the anchor must not coincide with the fairlead");
+    require_option(length > 0.0, field + ".anchor", length, "the anchor must not coincide with the fairlead");
   }
   for (std::size_t k = 0; k < fenders.size(); ++k) {
     const std::string field = "fender[" + std::to_string(k + 1) + "]";
-    require(std::abs(fenders[k].normal.norm() - 1.0) < 1e-6, field + ".normal", fenders[k].normal.norm(), "must be a unit vector");
-    require(fenders[k].gap >= 0.0, field + ".gap", fenders[k].gap, "must be >= 0 m");
-    require(fenders[k].stiffness >= 0.0, field + ".stiffness", fenders[k].stiffness, "must be >= 0");
-    require(fenders[k].exponent >= 1.0, field + ".exponent", fenders[k].exponent, "must be >= 1");
+    require_option(std::abs(fenders[k].normal.norm() - 1.0) < 1e-6, field + ".normal", fenders[k].normal.norm(), "must be a unit vector");
+    require_option(fenders[k].gap >= 0.0, field + ".gap", fenders[k].gap, "must be >= 0 m");
+    require_option(fenders[k].stiffness >= 0.0, field + ".stiffness", fenders[k].stiffness, "must be >= 0");
+    require_option(fenders[k].exponent >= 1.0, field + ".exponent", fenders[k].exponent, "must be >= 1");
   }
   for (const auto* flow : {&current, &wind})
-    if (*flow) require((*flow)->speed >= 0.0, flow == &current ? "current.speed" : "wind.speed", (*flow)->speed, "must be >= 0 m/s");
+    if (*flow) require_option((*flow)->speed >= 0.0, flow == &current ? "current.speed" : "wind.speed", (*flow)->speed, "must be >= 0 m/s");
 }
 
 std::vector<std::string> ExternalForces::channel_names() const {

@@ -19,10 +19,6 @@ namespace {
 
 constexpr double kHighFrequencyEnergy = 0.01;  // warn when this fraction of the record's variance lies above the table
 
-void require(bool ok, const std::string& field, double value, const std::string& rule) {
-  require_option(ok, field, value, rule);
-}
-
 }  // namespace
 
 ExcitationTable::ExcitationTable(const rao::HydroDatabase& table, std::string source)
@@ -83,12 +79,12 @@ SpectrumKind spectrum_kind_from_string(const std::string& text) {
 }
 
 void SpectrumOptions::validate() const {
-  require(significant_height > 0.0, "waves.significant_height", significant_height, "must be > 0 m");
-  require(peak_period > 0.0, "waves.peak_period", peak_period, "must be > 0 s");
-  require(gamma >= 1.0 && gamma <= 10.0, "waves.gamma", gamma, "must lie in [1, 10]");
-  require(omega_min >= 0.0, "waves.omega_min", omega_min, "must be >= 0 rad/s");
-  require(omega_max == 0.0 || omega_max > omega_min, "waves.omega_max", omega_max, "must exceed omega_min");
-  require(component_count >= 1, "waves.component_count", component_count, "must be >= 1");
+  require_option(significant_height > 0.0, "waves.significant_height", significant_height, "must be > 0 m");
+  require_option(peak_period > 0.0, "waves.peak_period", peak_period, "must be > 0 s");
+  require_option(gamma >= 1.0 && gamma <= 10.0, "waves.gamma", gamma, "must lie in [1, 10]");
+  require_option(omega_min >= 0.0, "waves.omega_min", omega_min, "must be >= 0 rad/s");
+  require_option(omega_max == 0.0 || omega_max > omega_min, "waves.omega_max", omega_max, "must exceed omega_min");
+  require_option(component_count >= 1, "waves.component_count", component_count, "must be >= 1");
 }
 
 double spectral_density(const SpectrumOptions& o, double omega) {

@@ -6,21 +6,13 @@
 #include "core/error.hpp"
 
 namespace hydrobem::wake {
-namespace {
-
-void require(bool ok, const std::string& field, double value, const std::string& rule) {
-  require_option(ok, field, value, rule);
-}
-
-}  // namespace
-
 void HullForm::validate() const {
-  require(length > 0.0 && std::isfinite(length), "length", length, "must be positive (m)");
-  require(beam > 0.0 && std::isfinite(beam), "beam", beam, "must be positive (m)");
-  require(draft > 0.0 && std::isfinite(draft), "draft", draft, "must be positive (m)");
-  require(waterline_exponent >= 1.0 && std::isfinite(waterline_exponent), "waterline_exponent", waterline_exponent,
+  require_option(length > 0.0 && std::isfinite(length), "length", length, "must be positive (m)");
+  require_option(beam > 0.0 && std::isfinite(beam), "beam", beam, "must be positive (m)");
+  require_option(draft > 0.0 && std::isfinite(draft), "draft", draft, "must be positive (m)");
+  require_option(waterline_exponent >= 1.0 && std::isfinite(waterline_exponent), "waterline_exponent", waterline_exponent,
           "must be at least 1 (a finite entrance angle)");
-  require(section_exponent > 0.0 && std::isfinite(section_exponent), "section_exponent", section_exponent,
+  require_option(section_exponent > 0.0 && std::isfinite(section_exponent), "section_exponent", section_exponent,
           "must be positive");
 }
 
@@ -61,7 +53,7 @@ double HullForm::section_area_slope(double x) const {
 }
 
 HullForm hull_from_block_coefficient(double length, double beam, double draft, double block_coefficient) {
-  require(block_coefficient >= 0.25 && block_coefficient < 1.0, "block_coefficient", block_coefficient,
+  require_option(block_coefficient >= 0.25 && block_coefficient < 1.0, "block_coefficient", block_coefficient,
           "must lie in [0.25, 1) for the Wigley family with equal exponents >= 1");
   const double r = std::sqrt(block_coefficient);  // s / (s + 1)
   HullForm hull{length, beam, draft, r / (1.0 - r), r / (1.0 - r)};
@@ -70,10 +62,10 @@ HullForm hull_from_block_coefficient(double length, double beam, double draft, d
 }
 
 double block_coefficient_from_mass(double mass, double density, double length, double beam, double draft) {
-  require(mass > 0.0, "mass", mass, "must be positive (kg)");
-  require(density > 0.0, "density", density, "must be positive (kg/m^3)");
+  require_option(mass > 0.0, "mass", mass, "must be positive (kg)");
+  require_option(density > 0.0, "density", density, "must be positive (kg/m^3)");
   const double cb = mass / (density * length * beam * draft);
-  require(cb >= 0.25 && cb < 1.0, "block_coefficient", cb,
+  require_option(cb >= 0.25 && cb < 1.0, "block_coefficient", cb,
           "(mass / (rho L B T)) must lie in [0.25, 1): check mass, length, beam and draft");
   return cb;
 }

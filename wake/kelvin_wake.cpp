@@ -14,10 +14,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-void require(bool ok, const std::string& field, double value, const std::string& rule) {
-  require_option(ok, field, value, rule);
-}
-
 // cosh k(z + h) / cosh kh without overflow; e^{kz} in deep water (z <= 0).
 double depth_factor(double k, double z, double depth) {
   if (std::isinf(depth)) return std::exp(k * z);
@@ -27,23 +23,23 @@ double depth_factor(double k, double z, double depth) {
 }  // namespace
 
 void WakeOptions::validate() const {
-  require(max_angle_deg > 0.0 && max_angle_deg < 90.0, "max_angle_deg", max_angle_deg, "must lie in (0, 90) degrees");
-  require(taper_deg >= 0.0 && taper_deg < max_angle_deg, "taper_deg", taper_deg, "must lie in [0, max_angle_deg)");
-  require(max_x >= 0.0, "max_x", max_x, "must not be negative (m; 0 = 10 ship lengths)");
-  require(max_y >= 0.0, "max_y", max_y, "must not be negative (m; 0 = 2 ship lengths)");
-  require(points_per_oscillation >= 4.0, "points_per_oscillation", points_per_oscillation, "must be at least 4");
-  require(quadrature_order >= 2 && quadrature_order <= 32, "quadrature_order", quadrature_order, "must lie in [2, 32]");
+  require_option(max_angle_deg > 0.0 && max_angle_deg < 90.0, "max_angle_deg", max_angle_deg, "must lie in (0, 90) degrees");
+  require_option(taper_deg >= 0.0 && taper_deg < max_angle_deg, "taper_deg", taper_deg, "must lie in [0, max_angle_deg)");
+  require_option(max_x >= 0.0, "max_x", max_x, "must not be negative (m; 0 = 10 ship lengths)");
+  require_option(max_y >= 0.0, "max_y", max_y, "must not be negative (m; 0 = 2 ship lengths)");
+  require_option(points_per_oscillation >= 4.0, "points_per_oscillation", points_per_oscillation, "must be at least 4");
+  require_option(quadrature_order >= 2 && quadrature_order <= 32, "quadrature_order", quadrature_order, "must lie in [2, 32]");
 }
 
 KelvinWake::KelvinWake(const HullForm& hull, double speed, double g, double depth, const WakeOptions& options)
     : hull_(hull), speed_(speed), g_(g), depth_(depth), options_(options) {
   hull_.validate();
   options_.validate();
-  require(speed > 0.0 && std::isfinite(speed), "speed", speed, "must be positive (m/s)");
-  require(g > 0.0, "g", g, "must be positive (m/s^2)");
-  require(depth > hull.draft, "depth", depth, "must exceed the draft (m; infinity = deep water)");
+  require_option(speed > 0.0 && std::isfinite(speed), "speed", speed, "must be positive (m/s)");
+  require_option(g > 0.0, "g", g, "must be positive (m/s^2)");
+  require_option(depth > hull.draft, "depth", depth, "must exceed the draft (m; infinity = deep water)");
   const double froude = depth_froude_number(speed, g, depth);
-  require(froude < 1.0, "speed", speed,
+  require_option(froude < 1.0, "speed", speed,
           "gives a depth Froude number U / sqrt(g h) of 1 or more: the steady pattern needs F_h < 1");
 
   const double k0 = g / (speed * speed);

@@ -12,18 +12,14 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-void require(bool ok, const std::string& field, double value, const std::string& rule) {
-  require_option(ok, field, value, rule);
-}
-
 }  // namespace
 
 void PassingTrack::validate() const {
-  require(speed > 0.0 && std::isfinite(speed), "speed", speed, "must be positive (m/s)");
-  require(std::isfinite(direction_deg), "direction_deg", direction_deg, "must be finite (deg)");
-  require(std::isfinite(track_x), "track_x", track_x, "must be finite (m)");
-  require(std::isfinite(track_y), "track_y", track_y, "must be finite (m)");
-  require(std::isfinite(abeam_time), "abeam_time", abeam_time, "must be finite (s)");
+  require_option(speed > 0.0 && std::isfinite(speed), "speed", speed, "must be positive (m/s)");
+  require_option(std::isfinite(direction_deg), "direction_deg", direction_deg, "must be finite (deg)");
+  require_option(std::isfinite(track_x), "track_x", track_x, "must be finite (m)");
+  require_option(std::isfinite(track_y), "track_y", track_y, "must be finite (m)");
+  require_option(std::isfinite(abeam_time), "abeam_time", abeam_time, "must be finite (s)");
 }
 
 Eigen::Vector2d PassingTrack::midship(double t) const {
@@ -41,13 +37,13 @@ Eigen::Vector2d PassingTrack::to_ship_frame(double px, double py, double t) cons
 int PassingTrack::side_of(double px, double py) const { return to_ship_frame(px, py, abeam_time).y() >= 0.0 ? 1 : -1; }
 
 void TimeGrid::validate() const {
-  require(std::isfinite(start), "start", start, "must be finite (s)");
-  require(step > 0.0 && std::isfinite(step), "step", step, "must be positive (s)");
-  require(count >= 2, "count", count, "must be at least 2 samples");
+  require_option(std::isfinite(start), "start", start, "must be finite (s)");
+  require_option(step > 0.0 && std::isfinite(step), "step", step, "must be positive (s)");
+  require_option(count >= 2, "count", count, "must be at least 2 samples");
 }
 
 void ComponentOptions::validate() const {
-  require(minimum_relative_amplitude >= 0.0 && minimum_relative_amplitude < 1.0, "minimum_relative_amplitude",
+  require_option(minimum_relative_amplitude >= 0.0 && minimum_relative_amplitude < 1.0, "minimum_relative_amplitude",
           minimum_relative_amplitude, "must lie in [0, 1)");
 }
 

@@ -13,17 +13,13 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-void require(bool ok, const std::string& field, double value, const std::string& rule) {
-  require_option(ok, field, value, rule);
-}
-
 }  // namespace
 
 void SuctionOptions::validate() const {
-  require(quadrature_order >= 2 && quadrature_order <= 32, "quadrature_order", quadrature_order, "must lie in [2, 32]");
-  require(panels >= 1, "panels", panels, "must be at least 1");
-  require(image_tolerance > 0.0 && image_tolerance < 1.0, "image_tolerance", image_tolerance, "must lie in (0, 1)");
-  require(max_images >= 1, "max_images", max_images, "must be at least 1");
+  require_option(quadrature_order >= 2 && quadrature_order <= 32, "quadrature_order", quadrature_order, "must lie in [2, 32]");
+  require_option(panels >= 1, "panels", panels, "must be at least 1");
+  require_option(image_tolerance > 0.0 && image_tolerance < 1.0, "image_tolerance", image_tolerance, "must lie in (0, 1)");
+  require_option(max_images >= 1, "max_images", max_images, "must be at least 1");
 }
 
 SuctionModel::SuctionModel(const HullForm& passing, const HullForm& at_rest, double density, double depth,
@@ -32,8 +28,8 @@ SuctionModel::SuctionModel(const HullForm& passing, const HullForm& at_rest, dou
   passing.validate();
   at_rest.validate();
   options_.validate();
-  require(density > 0.0, "density", density, "must be positive (kg/m^3)");
-  require(depth > std::max(passing.draft, at_rest.draft), "depth", depth, "must exceed both drafts (m)");
+  require_option(density > 0.0, "density", density, "must be positive (kg/m^3)");
+  require_option(depth > std::max(passing.draft, at_rest.draft), "depth", depth, "must exceed both drafts (m)");
   const QuadratureRule r1 = gauss_legendre(options.quadrature_order, -0.5 * passing.length, 0.5 * passing.length, options.panels);
   for (std::size_t i = 0; i < r1.nodes.size(); ++i) {
     x1_.push_back(r1.nodes[i]);
