@@ -6,7 +6,8 @@
 //
 // Files in the run's output folder: PREFIX_convergence.csv (one row per quantity, mode,
 // frequency and heading: the value per panel count, order, extrapolated value) and
-// PREFIX_convergence.svg (A33, A55, B33, B55, |xi3|, |xi5| against omega, a curve per mesh).
+// PREFIX_convergence.svg (A33, A55, B33, B55, |xi3|, |xi4|, |xi5| against omega at the first
+// heading, a curve per mesh: |xi4| is the seed's Figure 8).
 // The summary gives per quantity and mode the largest relative change between the two finest
 // meshes and the median observed order.
 #include <algorithm>
@@ -192,7 +193,8 @@ void write_plot(const Study& study, const std::filesystem::path& path) {
   figure.title = "Convergence with panel count";
   const std::pair<Quantity, int> shown[] = {{Quantity::AddedMass, 2}, {Quantity::AddedMass, 4},
                                             {Quantity::Damping, 2},   {Quantity::Damping, 4},
-                                            {Quantity::Rao, 2},       {Quantity::Rao, 4}};
+                                            {Quantity::Rao, 2},       {Quantity::Rao, 3},
+                                            {Quantity::Rao, 4}};
   for (const auto& [q, mode] : shown) {
     rao::PlotPanel panel;
     panel.title = to_string(q) + " mode " + std::to_string(mode + 1) +

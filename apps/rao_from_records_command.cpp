@@ -36,6 +36,7 @@ struct RaoFromRecordsArguments {
 };
 
 void run_rao_from_records(const RaoFromRecordsArguments& args) {
+  const std::vector<experiments::SpectrumBand> bands = experiments::bands_from_edges(args.band_edges, "--band-edges");
   const experiments::Experiment experiment = experiments::load_experiment(args.experiment);
   const experiments::ShipModel ship =
       args.calibration.empty()
@@ -53,8 +54,7 @@ void run_rao_from_records(const RaoFromRecordsArguments& args) {
   experiments::AmplitudeSpectraOptions spectra_options;
   spectra_options.gauge = options.gauge;
   spectra_options.modes = options.modes;
-  spectra_options.bands.clear();
-  for (std::size_t i = 1; i < args.band_edges.size(); ++i) spectra_options.bands.push_back({args.band_edges[i - 1], args.band_edges[i]});
+  spectra_options.bands = bands;
   const auto spectra = experiments::amplitude_spectra(experiment, spectra_options);
   for (const auto& f : experiments::write_amplitude_spectra(spectra, spectra_options.bands, folder)) files.push_back(f);
 
@@ -95,8 +95,7 @@ void add_rao_from_records_command(CLI::App& app) {
   cmd->add_option("--segment", args.segment, "Welch segment length (samples; 0 = 2/9 of the shortest run)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--peaks", args.peaks, "Number of DFT peaks per run for the seed's estimator")->check(CLI::PositiveNumber);
   cmd->add_option("--band-edges", args.band_edges, "Edges (Hz) of the amplitude spectra's panels, ascending (default 0,1.5,5)")
-      ->delimiter(',')
-      ->expected(2, 64);
+      ->delimiter(',');
   cmd->add_flag("--quiet", args.quiet, "Print nothing but warnings and errors");
   cmd->add_flag("--json", args.json, "Print one JSON summary on stdout");
   cmd->callback([] { run_rao_from_records(args); });

@@ -16,6 +16,7 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
+#include "experiments/records_rao_workflow.hpp"
 #include "experiments/replay_workflow.hpp"
 
 namespace hydrobem::app {
@@ -36,6 +37,8 @@ struct ReplayArguments {
 };
 
 void run_replay(const ReplayArguments& args) {
+  const std::vector<experiments::SpectrumBand> bands =
+      args.band_edges.empty() ? std::vector<experiments::SpectrumBand>{} : experiments::bands_from_edges(args.band_edges, "--band-edges");
   const experiments::Experiment experiment = experiments::load_experiment(args.experiment);
   const experiments::ShipModel ship =
       args.calibration.empty()
@@ -46,8 +49,7 @@ void run_replay(const ReplayArguments& args) {
   if (!args.gauge.empty()) options.gauge = args.gauge;
   options.heading_deg = args.heading;
   options.heading_spread_deg = args.heading_spread;
-  for (std::size_t i = 1; i < args.band_edges.size(); ++i)
-    options.misfit.bands.push_back({2.0 * std::numbers::pi * args.band_edges[i - 1], 2.0 * std::numbers::pi * args.band_edges[i]});
+  for (const auto& b : bands) options.misfit.bands.push_back({2.0 * std::numbers::pi * b.f_min_hz, 2.0 * std::numbers::pi * b.f_max_hz});
   std::vector<experiments::RunReplay> replays;
   Progress progress("run", experiment.runs.size(), progress_wanted(args.quiet || args.json));
   for (const auto& run : experiment.runs) {
@@ -118,8 +120,7 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--heading", args.heading, "Wave heading (deg, propagation direction CCW from +x) for every run");
   cmd->add_option("--heading-spread", args.heading_spread, "Also replay at heading -+ this (deg), for the plots");
   cmd->add_option("--band-edges", args.band_edges, "Also compare per frequency band: edges in Hz, ascending (e.g. 0,1.5,5)")
-      ->delimiter(',')
-      ->expected(2, 64);
+      ->delimiter(',');
   cmd->add_flag("--quiet", args.quiet, "Print nothing but warnings and errors");
   cmd->add_flag("--json", args.json, "Print one JSON summary on stdout");
   cmd->callback([] { run_replay(args); });

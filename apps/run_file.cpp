@@ -233,11 +233,12 @@ void read_damping_and_stiffness(const TomlReader& r, const toml::table& root, Ru
   }
 }
 
-// [field_points] points = [[x, y, z], ...] (m), each in the water (z <= 0).
+// [field_points] points = [[x, y, z], ...] (m), each in the water (z <= 0); velocities = bool.
 void read_field_points(const TomlReader& r, const toml::table& root, RunSpec& spec) {
   const toml::table* t = r.table(root, "", "field_points");
   if (!t) return;
-  r.only_keys(*t, "field_points", {"points"});
+  r.only_keys(*t, "field_points", {"points", "velocities"});
+  if (auto velocities = r.boolean(*t, "field_points", "velocities")) spec.field_point_velocities = *velocities;
   const auto points = r.matrix(*t, "field_points", "points", 0, 3);
   if (!points) return;
   for (Eigen::Index i = 0; i < points->rows(); ++i) {

@@ -27,7 +27,9 @@
 //                  hydrostatics = "exact" | "centroid" (meshes/hydrostatics.hpp),
 //                  drift = false (mean drift, far and near field: panel/mean_drift.hpp; WAMIT .8 .9)
 //   [field_points] points = [[x, y, z], ...] (m, z <= 0): pressure and elevation there, written
-//                  to <prefix>_field_points.csv (panel/field_points.hpp, rao/field_point_csv.hpp)
+//                  to <prefix>_field_points.csv (panel/field_points.hpp, rao/field_point_csv.hpp);
+//                  velocities = false: also the fluid velocity there, from the source formulation
+//                  (panel/source_formulation.hpp: a second assembly and LU per frequency)
 //   [output]       folder = "results" (relative to the run file), prefix (default: run file stem),
 //                  formats = ["wamit", "csv", "plots", "mesh", "netcdf"] (default: all of them)
 //
@@ -105,6 +107,7 @@ struct RunSpec {
   bool frequency_limits = true;
   bool mean_drift = false;  // [solver] drift: the mean drift force, far and near field
   std::vector<Eigen::Vector3d> field_points;  // [field_points] points (m), in the water
+  bool field_point_velocities = false;        // [field_points] velocities
   meshes::HydrostaticsIntegration hydrostatics = meshes::HydrostaticsIntegration::Exact;
   std::filesystem::path output_folder;  // absolute, or relative to the working directory
   std::string output_prefix;

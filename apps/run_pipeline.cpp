@@ -1,6 +1,7 @@
 #include "apps/run_pipeline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "panel/field_points.hpp"
 #include "panel/mean_drift.hpp"
 #include "panel/mesh_resolution.hpp"
+#include "panel/source_formulation.hpp"
 #include "rao/csv_tables.hpp"
 #include "rao/netcdf_dataset.hpp"
 #include "rao/plots.hpp"
@@ -172,10 +174,11 @@ void add_mean_drift(const panel::BoundarySurface& surface, const panel::SweepRes
   }
 }
 
-// Pressure and elevation at the field points for every solved frequency, with the RAOs.
+// Pressure and elevation at the field points for every solved frequency, with the RAOs, and the
+// fluid velocity from the source formulation when asked for.
 rao::FieldPointTable field_point_table(const panel::BoundarySurface& surface,
                                        const panel::SweepResult& sweep,
-                                       const std::vector<Eigen::Vector3d>& points,
+                                       const std::vector<Eigen::Vector3d>& points, bool velocities,
                                        const panel::SolverOptions& options,
                                        const rao::HydroDatabase& db) {
   rao::FieldPointTable table;
@@ -189,6 +192,20 @@ rao::FieldPointTable field_point_table(const panel::BoundarySurface& surface,
     table.diffraction_pressure.push_back(values.diffraction_pressure);
     table.pressure.push_back(values.pressure);
     table.elevation.push_back(values.elevation);
+    if (!velocities) continue;
+    const panel::SourceSolution sources =
+        panel::solve_source_formulation(surface, sweep.solved[k].omega, db.heading_deg, options);
+    const panel::FieldPointVelocities v = panel::field_point_velocities(
+        panel::source_field(surface, sources, points, options), sources, points, db.rao[k], options);
+    std::array<Eigen::MatrixXcd, 3> components;
+    for (int d = 0; d < 3; ++d) {
+      components[static_cast<std::size_t>(d)].resize(static_cast<Eigen::Index>(points.size()),
+                                                      static_cast<Eigen::Index>(db.heading_deg.size()));
+      for (std::size_t h = 0; h < v.total.size(); ++h) {
+        components[static_cast<std::size_t>(d)].col(static_cast<Eigen::Index>(h)) = v.total[h].col(d);
+      }
+    }
+    table.velocity.push_back(components);
   }
   return table;
 }
@@ -282,8 +299,8 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
     result.raos = rao::compute_raos(result.database, model);
     if (spec.mean_drift) add_mean_drift(surface, sweep, options, result.database);
     if (!spec.field_points.empty()) {
-      result.field_points = field_point_table(surface, sweep, spec.field_points, options,
-                                              result.database);
+      result.field_points = field_point_table(surface, sweep, spec.field_points,
+                                              spec.field_point_velocities, options, result.database);
     }
   }
   return result;

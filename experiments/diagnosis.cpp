@@ -12,6 +12,7 @@
 #include "experiments/diagnosis_fit.hpp"
 #include "experiments/diagnosis_selection.hpp"
 #include "experiments/model_extension.hpp"
+#include "experiments/parallel_for.hpp"
 
 // The method (docs/diagnosis.md):
 // - every repeat is replayed by the frequency-domain forward model (model_extension.hpp);
@@ -177,30 +178,44 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
   // Leave one repeat out.
   out.as_base.all = full.effects;
   out.as_base.cost = full.cost;
+  // The folds are independent: one task each (parallel_for.hpp), their sums taken in fold order.
+  std::vector<std::vector<Effect>> folds(static_cast<std::size_t>(n));
+  std::vector<std::vector<double>> fold_modes(static_cast<std::size_t>(n), std::vector<double>(model.modes().size(), 0.0));
+  std::vector<double> held_out(static_cast<std::size_t>(n), 0.0);
+  parallel_for(n, [&](int i) {
+    const auto f = static_cast<std::size_t>(i);
+    std::vector<Effect> fold_start = base.folds[f];
+    fold_start.push_back(full.effects.back());
+    folds[f] = fit_effects(model, all_but(n, i), fold_start, false, FitOutput::ParametersOnly).effects;
+    held_out[f] = run_score(model, i, folds[f], &fold_modes[f]);
+  });
   std::vector<double> mode_sum(model.modes().size(), 0.0);
   for (int i = 0; i < n; ++i) {
-    std::vector<Effect> fold_start = base.folds[static_cast<std::size_t>(i)];
-    fold_start.push_back(full.effects.back());
-    const EffectsFit fold = fit_effects(model, all_but(n, i), fold_start, false);
-    out.as_base.folds.push_back(fold.effects);
-    out.as_base.held_out.push_back(run_score(model, i, fold.effects, &mode_sum));
+    const auto f = static_cast<std::size_t>(i);
+    out.as_base.folds.push_back(folds[f]);
+    out.as_base.held_out.push_back(held_out[f]);
+    for (std::size_t j = 0; j < mode_sum.size(); ++j) mode_sum[j] += fold_modes[f][j];
   }
   fit.error_after = mode_map(model, mode_sum, n);
   fit.held_out_error = mean(out.as_base.held_out);
   out.as_base.held_out_modes = fit.error_after;
 
-  // The null experiments: the same fit on surrogates where the base model is the truth.
-  std::vector<double> null_gains;
-  for (int s = 0; s < options.null_experiments; ++s) {
-    const ForwardModel null_model = model.with_measured(surrogate_measurement(model, base.all, random));
+  // The null experiments: the same fit on surrogates where the base model is the truth. The
+  // surrogates are drawn in order from `random`, then fitted one task each.
+  std::vector<ForwardModel> null_models;
+  for (int s = 0; s < options.null_experiments; ++s)
+    null_models.push_back(model.with_measured(surrogate_measurement(model, base.all, random)));
+  std::vector<double> null_gains(null_models.size(), 0.0);
+  parallel_for(static_cast<int>(null_models.size()), [&](int s) {
+    const ForwardModel& null_model = null_models[static_cast<std::size_t>(s)];
     double before = 0.0, after = 0.0;
-    const EffectsFit null_fit = fit_effects(null_model, everything, start, true);
+    const EffectsFit null_fit = fit_effects(null_model, everything, start, true, FitOutput::ParametersOnly);
     for (int r = 0; r < n; ++r) {
       before += run_score(null_model, r, base.all, nullptr);
       after += run_score(null_model, r, null_fit.effects, nullptr);
     }
-    null_gains.push_back(before > 0.0 ? (before - after) / before : 0.0);
-  }
+    null_gains[static_cast<std::size_t>(s)] = before > 0.0 ? (before - after) / before : 0.0;
+  });
   const SelectionOutcome outcome = select(base.held_out, out.as_base.held_out, null_gains,
                                           {options.significance, options.minimum_relative_gain, candidates_in_pass});
   fit.significant = outcome.significant;

@@ -1,5 +1,6 @@
 #include "experiments/least_squares.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Dense>
@@ -34,7 +35,8 @@ LeastSquaresFit fit_linear_least_squares(const Eigen::MatrixXd& design, const Ei
                      std::to_string(design.rows()) + " observations for " + std::to_string(design.cols()) + " parameters");
   LeastSquaresFit fit;
   fit.parameters = design.colPivHouseholderQr().solve(observations);
-  set_covariance(design, (design * fit.parameters - observations).squaredNorm(), fit);
+  fit.cost = (design * fit.parameters - observations).squaredNorm();
+  set_covariance(design, fit.cost, fit);
   return fit;
 }
 
@@ -85,11 +87,17 @@ LeastSquaresFit fit_nonlinear_least_squares(const ResidualFunction& residuals, c
       fit.converged = true;
       break;
     }
+    if (fit.converged && !options.covariance) break;
     jacobian_at(p, r);
     if (fit.converged) break;
   }
   fit.parameters = p;
-  set_covariance(jacobian, cost, fit);
+  fit.cost = cost;
+  if (options.covariance) {
+    set_covariance(jacobian, cost, fit);
+  } else {
+    fit.rms_residual = std::sqrt(cost / static_cast<double>(std::max<Eigen::Index>(r.size(), 1)));
+  }
   return fit;
 }
 

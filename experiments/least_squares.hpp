@@ -19,6 +19,7 @@ struct LeastSquaresFit {
   Eigen::VectorXd standard_errors;
   Eigen::MatrixXd covariance;
   double rms_residual = 0.0;  // sqrt(|r|^2 / m)
+  double cost = 0.0;          // |r|^2 at `parameters`
   int iterations = 0;
   bool converged = true;
 };
@@ -30,6 +31,9 @@ struct NonlinearFitOptions {
   int max_iterations = 100;
   double tolerance = 1e-9;        // converged when the relative drop of |r|^2 and every step / scale fall below this
   double difference_step = 1e-6;  // forward difference: p_i + difference_step * scale_i
+  // false: the parameters only (covariance and standard_errors left empty), sparing the
+  // Jacobian at the optimum, (parameters) residual evaluations.
+  bool covariance = true;
   void validate() const;          // throws InputError naming the field, its value and the rule
 };
 

@@ -79,6 +79,40 @@ double heading_in_table(const std::vector<double>& headings, double heading) {
   return wrapped - *high <= *low + 360.0 - wrapped ? *high : *low;
 }
 
+// The modes whose rows or columns the change D(w) = Z(w) - Z0(w) touches: those of the changed
+// mass, stiffness and linear damping, and every mode with quadratic damping (its B_eq).
+std::vector<int> changed_modes(const Matrix6d& d_mass, const Matrix6d& d_stiffness, const Vector6d& d_linear,
+                               const Vector6d& quadratic, bool linearise) {
+  std::vector<int> modes;
+  for (int j = 0; j < 6; ++j) {
+    const bool matrices = !d_mass.row(j).isZero(0.0) || !d_mass.col(j).isZero(0.0) || !d_stiffness.row(j).isZero(0.0) ||
+                          !d_stiffness.col(j).isZero(0.0);
+    if (matrices || d_linear[j] != 0.0 || (linearise && quadratic[j] != 0.0)) modes.push_back(j);
+  }
+  return modes;
+}
+
+// Small complex matrices (at most 6 x 6) without heap allocation.
+using SmallMatrix = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+using SmallVector = Eigen::Matrix<Complex, Eigen::Dynamic, 1, 0, 6, 1>;
+
+// A x = b for a small system: one and two unknowns directly (Cramer's rule, stable for 2 x 2:
+// Higham 2002, Accuracy and Stability of Numerical Algorithms, sec. 1.10.1), more by partial-pivot LU.
+// 1 / z as conj(z) / |z|^2: the systems here are I + D G, of order one, so |z|^2 neither
+// overflows nor underflows, and it spares the library's guarded complex division.
+Complex reciprocal(Complex z) { return std::conj(z) / std::norm(z); }
+
+SmallVector solve_small(const SmallMatrix& a, const SmallVector& b) {
+  if (a.rows() == 1) return SmallVector::Constant(1, b[0] * reciprocal(a(0, 0)));
+  if (a.rows() == 2) {
+    const Complex inverse_det = reciprocal(a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0));
+    SmallVector x(2);
+    x << (b[0] * a(1, 1) - a(0, 1) * b[1]) * inverse_det, (a(0, 0) * b[1] - b[0] * a(1, 0)) * inverse_det;
+    return x;
+  }
+  return a.partialPivLu().solve(b);
+}
+
 }  // namespace
 
 void ForwardModelOptions::validate() const {
@@ -333,13 +367,119 @@ bool ForwardModel::applicable(Cause cause, std::string& why_not) const {
   }
 }
 
+// The response xi = Z^{-1} F per bin, with the quadratic damping linearised as
+// replay_frequency_domain does. Z = Z0 + D with D nonzero only in the rows and columns of the
+// changed modes S (most causes touch one or two), so xi comes from the stored Z0^{-1} = G by the
+// Woodbury identity (Golub & Van Loan 2013, Matrix Computations 4th ed., sec. 2.1.4) on |S| x |S|:
+//   x0 = G F,  (I + D_SS G_SS) y = D_SS x0_S,  xi = x0 - G_{:S} y,
+// y the force the change adds (y = D_SS xi_S). What B_eq does not change is gathered once; each
+// linearisation step then costs one |S| x |S| solve per bin and updates xi_S only (the quadratic
+// damping's modes are in S). When every mode changes, Z is factorised whole.
+struct ForwardModel::ModelChange {
+  Matrix6d mass, stiffness;  // dM, dC
+  Vector6d linear;           // dB_1
+  Vector6d quadratic;        // B_2 of the modified model
+  bool linearise = false;
+};
+
+std::vector<Vector6cd> ForwardModel::responses(const Grid& grid, Eigen::Index samples, const std::vector<Vector6cd>& force,
+                                               const ModelChange& change, std::vector<std::string>* warnings) const {
+  const std::size_t count = force.size();
+  const Complex i(0.0, 1.0);
+  std::vector<Vector6cd> response(count, Vector6cd::Zero());
+  const std::vector<int> s = changed_modes(change.mass, change.stiffness, change.linear, change.quadratic, change.linearise);
+  const auto m = static_cast<Eigen::Index>(s.size());
+  if (m == 0) {
+    for (std::size_t k = 1; k < count; ++k)
+      if (!force[k].isZero(0.0)) response[k] = grid.inverse[k] * force[k];
+    return response;
+  }
+  auto fixed_change = [&](double w, int a, int b) {
+    Complex d = -w * w * change.mass(a, b) + change.stiffness(a, b);
+    if (a == b) d += i * w * change.linear[a];
+    return d;
+  };
+  // Per bin, what does not change while B_eq iterates: x0 = G F, G_SS, I + D_SS G_SS and
+  // D_SS x0_S with D without B_eq (B_eq adds i w B_eq,a to D_aa, so i w B_eq,a G_a. to row a of
+  // the system and i w B_eq,a x0_a to its right-hand side).
+  const bool reduce = m < 6;
+  std::vector<Vector6cd> x0(reduce ? count : 0);
+  std::vector<SmallMatrix> g(reduce ? count : 0), system_base(reduce ? count : 0);
+  std::vector<SmallVector> rhs_base(reduce ? count : 0), added(reduce ? count : 0);  // added: y
+  if (reduce)
+    for (std::size_t k = 1; k < count; ++k) {
+      if (force[k].isZero(0.0)) continue;
+      const double w = grid.omega[k];
+      x0[k] = grid.inverse[k] * force[k];
+      SmallMatrix d(m, m);
+      g[k].resize(m, m);
+      rhs_base[k].resize(m);
+      for (Eigen::Index a = 0; a < m; ++a)
+        for (Eigen::Index b = 0; b < m; ++b) g[k](a, b) = grid.inverse[k](s[a], s[b]), d(a, b) = fixed_change(w, s[a], s[b]);
+      system_base[k] = d * g[k];
+      system_base[k].diagonal().array() += 1.0;
+      for (Eigen::Index a = 0; a < m; ++a) {
+        rhs_base[k][a] = 0.0;
+        for (Eigen::Index b = 0; b < m; ++b) rhs_base[k][a] += d(a, b) * x0[k][s[b]];
+      }
+    }
+
+  Vector6d equivalent = Vector6d::Zero();
+  const int iterations = change.linearise ? options_.replay.max_iterations : 1;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    Vector6d velocity_square_sum = Vector6d::Zero();
+    for (std::size_t k = 1; k < count; ++k) {
+      if (force[k].isZero(0.0)) continue;
+      const double w = grid.omega[k];
+      // Parseval over the padded record, as replay.cpp sums it.
+      const double weight = 2.0 * w * w / static_cast<double>(grid.length);
+      if (reduce) {
+        SmallMatrix system = system_base[k];
+        SmallVector rhs = rhs_base[k];
+        for (Eigen::Index a = 0; a < m; ++a) {
+          const Complex d = i * w * equivalent[s[a]];
+          system.row(a) += d * g[k].row(a);
+          rhs[a] += d * x0[k][s[a]];
+        }
+        added[k] = solve_small(system, rhs);
+        const SmallVector correction = g[k] * added[k];  // xi_S = x0_S - G_SS y
+        for (Eigen::Index a = 0; a < m; ++a) velocity_square_sum[s[a]] += weight * std::norm(x0[k][s[a]] - correction[a]);
+      } else {
+        Matrix6cd z = grid.impedance[k];
+        for (int a = 0; a < 6; ++a)
+          for (int b = 0; b < 6; ++b) z(a, b) += fixed_change(w, a, b);
+        z.diagonal() += i * w * equivalent.cast<Complex>();
+        response[k] = z.partialPivLu().solve(force[k]);
+        velocity_square_sum += weight * response[k].cwiseAbs2();
+      }
+    }
+    if (!change.linearise) break;
+    const Vector6d sigma = (velocity_square_sum / static_cast<double>(samples)).cwiseSqrt();
+    const Vector6d next = std::sqrt(8.0 / kPi) * sigma.cwiseProduct(change.quadratic);
+    const double step = (next - equivalent).cwiseAbs().maxCoeff() / std::max(next.cwiseAbs().maxCoeff(), 1e-300);
+    const double r = options_.relaxation;
+    for (int j = 0; j < 6; ++j)
+      equivalent[j] = r < 1.0 && equivalent[j] > 0.0 && next[j] > 0.0 ? std::pow(equivalent[j], 1.0 - r) * std::pow(next[j], r) : next[j];
+    if (step < options_.replay.tolerance) break;
+    if (iteration + 1 == iterations && warnings)
+      warnings->push_back("the equivalent linearisation of the quadratic damping did not converge in " +
+                          std::to_string(iterations) + " iterations");
+  }
+  if (reduce)
+    for (std::size_t k = 1; k < count; ++k) {
+      if (force[k].isZero(0.0)) continue;
+      response[k] = x0[k];
+      for (Eigen::Index a = 0; a < m; ++a) response[k] -= grid.inverse[k].col(s[a]) * added[k][a];
+    }
+  return response;
+}
+
 Eigen::MatrixXd ForwardModel::motions(int run_index, const std::vector<Effect>& effects, std::vector<std::string>* warnings) const {
   const PreparedRun& run = *runs_[static_cast<std::size_t>(run_index)];
   const Grid& grid = *run.grid;
   const HydrodynamicModel& h = *ship_.hydrodynamics;
   const EffectSummary s = summarise(effects);
   const std::size_t count = grid.omega.size();
-  const Complex i(0.0, 1.0);
 
   // The model's changes as matrices: Z = Z0 - w^2 dM + i w dB_1 + dC (ship_model.hpp's Z).
   const ShipModel modified = s.changes_model ? apply_to_model(ship_, effects) : ship_;
@@ -370,41 +510,8 @@ Eigen::MatrixXd ForwardModel::motions(int run_index, const std::vector<Effect>& 
     force[k] = f;
   }
 
-  // The response, with the quadratic damping linearised as replay_frequency_domain does.
-  std::vector<Vector6cd> response(count, Vector6cd::Zero());
-  Vector6d equivalent = Vector6d::Zero();
-  const int iterations = linearise ? options_.replay.max_iterations : 1;
-  for (int iteration = 0; iteration < iterations; ++iteration) {
-    Vector6d velocity_square_sum = Vector6d::Zero();
-    for (std::size_t k = 1; k < count; ++k) {
-      if (force[k].isZero(0.0)) continue;
-      const double w = grid.omega[k];
-      if (!s.changes_model && !linearise) {
-        response[k] = grid.inverse[k] * force[k];
-      } else {
-        Matrix6cd z = grid.impedance[k];
-        if (s.changes_model) {
-          z += (-w * w * d_mass + d_stiffness).cast<Complex>();
-          z.diagonal() += i * w * d_linear.cast<Complex>();
-        }
-        z.diagonal() += i * w * equivalent.cast<Complex>();
-        response[k] = z.partialPivLu().solve(force[k]);
-      }
-      // Parseval over the padded record, as replay.cpp sums it.
-      velocity_square_sum += 2.0 * (w * response[k].cwiseAbs()).cwiseAbs2() / static_cast<double>(grid.length);
-    }
-    if (!linearise) break;
-    const Vector6d sigma = (velocity_square_sum / static_cast<double>(run.samples)).cwiseSqrt();
-    const Vector6d next = std::sqrt(8.0 / kPi) * sigma.cwiseProduct(quadratic);
-    const double change = (next - equivalent).cwiseAbs().maxCoeff() / std::max(next.cwiseAbs().maxCoeff(), 1e-300);
-    const double r = options_.relaxation;
-    for (int j = 0; j < 6; ++j)
-      equivalent[j] = r < 1.0 && equivalent[j] > 0.0 && next[j] > 0.0 ? std::pow(equivalent[j], 1.0 - r) * std::pow(next[j], r) : next[j];
-    if (change < options_.replay.tolerance) break;
-    if (iteration + 1 == iterations && warnings)
-      warnings->push_back("the equivalent linearisation of the quadratic damping did not converge in " +
-                          std::to_string(iterations) + " iterations");
-  }
+  const std::vector<Vector6cd> response =
+      responses(grid, run.samples, force, ModelChange{d_mass, d_stiffness, d_linear, quadratic, linearise}, warnings);
 
   Eigen::MatrixXd out(run.samples, 6);
   ComplexVector spectrum(static_cast<std::size_t>(grid.length / 2 + 1), 0.0);

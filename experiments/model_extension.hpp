@@ -113,6 +113,9 @@ class ForwardModel {
  private:
   struct Grid;
   struct PreparedRun;
+  struct ModelChange;
+  std::vector<Vector6cd> responses(const Grid& grid, Eigen::Index samples, const std::vector<Vector6cd>& force,
+                                   const ModelChange& change, std::vector<std::string>* warnings) const;
   Eigen::MatrixXd motions(int run, const std::vector<Effect>& effects, std::vector<std::string>* warnings) const;
   Eigen::VectorXd detrended(const Eigen::VectorXd& x, Eigen::Index skip) const;
 

@@ -158,6 +158,30 @@ std::vector<std::filesystem::path> write_records_raos(const RecordsRaoOutcome& o
   return files;
 }
 
+std::vector<SpectrumBand> bands_from_edges(const std::vector<double>& edges_hz, const std::string& field) {
+  auto fail = [&](const std::string& value, const std::string& rule) {
+    throw InputError("", 0, field, "value " + value + ": " + rule);
+  };
+  auto text = [](double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  };
+  if (edges_hz.size() < 2) {
+    fail(edges_hz.empty() ? "none" : text(edges_hz.front()), "give at least two edges (Hz), the ends of one band, e.g. 0,1.5,5");
+  }
+  std::vector<SpectrumBand> bands;
+  for (std::size_t i = 0; i < edges_hz.size(); ++i) {
+    if (!(std::isfinite(edges_hz[i]) && edges_hz[i] >= 0.0)) fail(text(edges_hz[i]), "an edge must be a frequency >= 0 Hz");
+    if (i == 0) continue;
+    if (!(edges_hz[i] > edges_hz[i - 1])) {
+      fail(text(edges_hz[i]), "the edges must ascend, and it follows " + text(edges_hz[i - 1]));
+    }
+    bands.push_back({edges_hz[i - 1], edges_hz[i]});
+  }
+  return bands;
+}
+
 void AmplitudeSpectraOptions::validate() const {
   require_option(!bands.empty(), "bands", 0.0, "at least one frequency band");
   for (const SpectrumBand& b : bands) {

@@ -64,6 +64,11 @@ struct SpectrumBand {
 // 1.5-5 Hz (the wake's transverse waves from g / (2 pi U) = 1.95 Hz and its divergent waves).
 inline const std::vector<SpectrumBand> kSeedSpectrumBands{{0.0, 1.5}, {1.5, 5.0}};
 
+// The bands between consecutive edges (Hz) of a user's list: 0, 1.5, 5 -> [0, 1.5], [1.5, 5].
+// Throws InputError naming `field` (e.g. a command's "--band-edges") and the offending value
+// unless there are at least two edges, each finite and >= 0, strictly ascending.
+std::vector<SpectrumBand> bands_from_edges(const std::vector<double>& edges_hz, const std::string& field);
+
 struct AmplitudeSpectraOptions {
   std::optional<std::string> gauge;   // default: each run's first gauge with a position
   std::vector<Mode> modes;            // default: as RecordsRaoWorkflowOptions::modes

@@ -31,6 +31,10 @@ ReplayMethod replay_method_from_string(const std::string& text) {
 void ReplayWorkflowOptions::validate() const {
   if (!(heading_spread_deg >= 0.0 && heading_spread_deg < 180.0))
     throw InputError("", 0, "heading_spread_deg", "must be in [0, 180), is " + std::to_string(heading_spread_deg));
+  for (const FrequencyBand& b : misfit.bands) {
+    require_option(b.omega_min >= 0.0, "misfit.bands.omega_min", b.omega_min, "must be >= 0 rad/s");
+    require_option(b.omega_max > b.omega_min, "misfit.bands.omega_max", b.omega_max, "must exceed the band's omega_min");
+  }
   time_domain.validate();
   frequency_domain.validate();
 }

@@ -2,37 +2,76 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <numbers>
+#include <utility>
 
 #include "core/error.hpp"
 
 namespace hydrobem::experiments {
+namespace {
+
+// FFTW plans, one per (length, direction), made once (FFTW_ESTIMATE) and kept for the program's
+// life: making a plan computes its twiddle factors, which costs more than a transform of the
+// same length. The planner is not thread-safe, so making one is serialised; executing a plan
+// on new arrays (fftw_execute_dft_r2c / _c2r) is, so transforms may run in parallel. The arrays
+// are fftw_malloc'ed, so every call meets the alignment the plan was made for.
+enum class Direction { Forward, Inverse };
+
+template <class T>
+struct FftwDeleter {
+  void operator()(T* p) const { fftw_free(p); }
+};
+using RealBuffer = std::unique_ptr<double[], FftwDeleter<double>>;
+using ComplexBuffer = std::unique_ptr<fftw_complex[], FftwDeleter<fftw_complex>>;
+
+RealBuffer real_buffer(Eigen::Index length) { return RealBuffer(fftw_alloc_real(static_cast<std::size_t>(length))); }
+ComplexBuffer complex_buffer(Eigen::Index bins) { return ComplexBuffer(fftw_alloc_complex(static_cast<std::size_t>(bins))); }
+
+fftw_plan cached_plan(Eigen::Index length, Direction direction) {
+  static std::mutex mutex;
+  static std::map<std::pair<Eigen::Index, Direction>, fftw_plan> plans;
+  const std::lock_guard<std::mutex> lock(mutex);
+  fftw_plan& plan = plans[{length, direction}];
+  if (!plan) {
+    RealBuffer real = real_buffer(length);
+    ComplexBuffer spectrum = complex_buffer(length / 2 + 1);
+    plan = direction == Direction::Forward
+               ? fftw_plan_dft_r2c_1d(static_cast<int>(length), real.get(), spectrum.get(), FFTW_ESTIMATE)
+               : fftw_plan_dft_c2r_1d(static_cast<int>(length), spectrum.get(), real.get(), FFTW_ESTIMATE);
+    HYDROBEM_VERIFY(plan, "FFTW made no plan of length " << length);
+  }
+  return plan;
+}
+
+}  // namespace
 
 ComplexVector real_fft(const Eigen::VectorXd& x, Eigen::Index length) {
   HYDROBEM_VERIFY(length > 0, "length " << length);
-  std::vector<double> signal(static_cast<std::size_t>(length), 0.0);
-  for (Eigen::Index n = 0; n < std::min(length, x.size()); ++n) signal[static_cast<std::size_t>(n)] = x[n];
-  const auto bins = static_cast<std::size_t>(length / 2 + 1);
-  ComplexVector out(bins);
-  const fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(length), signal.data(),
-                                              reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
+  const RealBuffer signal = real_buffer(length);
+  const Eigen::Index copied = std::min(length, x.size());
+  std::copy(x.data(), x.data() + copied, signal.get());
+  std::fill(signal.get() + copied, signal.get() + length, 0.0);
+  const Eigen::Index bins = length / 2 + 1;
+  const ComplexBuffer spectrum = complex_buffer(bins);
+  fftw_execute_dft_r2c(cached_plan(length, Direction::Forward), signal.get(), spectrum.get());
+  ComplexVector out(static_cast<std::size_t>(bins));
+  for (Eigen::Index k = 0; k < bins; ++k) out[static_cast<std::size_t>(k)] = {spectrum[k][0], spectrum[k][1]};
   return out;
 }
 
 Eigen::VectorXd inverse_real_fft(const ComplexVector& bins, Eigen::Index length) {
   HYDROBEM_VERIFY(static_cast<Eigen::Index>(bins.size()) == length / 2 + 1, "bins " << bins.size() << " for length " << length);
-  ComplexVector in = bins;  // c2r overwrites its input
-  in[0] = in[0].real();
-  if (length % 2 == 0) in.back() = in.back().real();
-  Eigen::VectorXd out(length);
-  const fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(length), reinterpret_cast<fftw_complex*>(in.data()), out.data(),
-                                              FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
-  return out / static_cast<double>(length);
+  const ComplexBuffer spectrum = complex_buffer(length / 2 + 1);  // c2r overwrites its input
+  for (std::size_t k = 0; k < bins.size(); ++k) spectrum[k][0] = bins[k].real(), spectrum[k][1] = bins[k].imag();
+  spectrum[0][1] = 0.0;
+  if (length % 2 == 0) spectrum[length / 2][1] = 0.0;
+  const RealBuffer signal = real_buffer(length);
+  fftw_execute_dft_c2r(cached_plan(length, Direction::Inverse), spectrum.get(), signal.get());
+  return Eigen::Map<const Eigen::VectorXd>(signal.get(), length) / static_cast<double>(length);
 }
 
 Eigen::Index padded_length(Eigen::Index n) {

@@ -1,14 +1,70 @@
 #include "panel/dense_lu.hpp"
 
+#include <cblas.h>
+
+#include <algorithm>
+#include <cmath>
 #include <complex>
+#include <limits>
 #include <string>
 
+#define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
 #include <lapacke.h>
 
 #include "core/error.hpp"
+#include "panel/huge_pages.hpp"
 
 namespace hydrobem::panel {
+namespace {
+
+using ComplexF = std::complex<float>;
+using MatrixXcf = Eigen::Matrix<ComplexF, Eigen::Dynamic, Eigen::Dynamic>;
+
+// Entries beyond this magnitude would overflow (or lose their range) in single precision:
+// such a matrix goes to the double-precision LU.
+constexpr double kSingleRange = 1e30;
+
+// The single-precision copy of `a` and the infinity norm of `a` (largest absolute row sum), in
+// one parallel pass over the matrix. Returns false when an entry is not finite or out of the
+// single-precision range.
+bool to_single_precision(const Eigen::MatrixXcd& a, MatrixXcf& single, double& norm_inf) {
+  const Eigen::Index n = a.rows();
+  single.resize(n, a.cols());
+  advise_huge_pages(single);
+  Eigen::VectorXd row_sum = Eigen::VectorXd::Zero(n);
+  bool in_range = true;
+#pragma omp parallel
+  {
+    Eigen::VectorXd local = Eigen::VectorXd::Zero(n);
+    bool local_in_range = true;
+#pragma omp for schedule(static)
+    for (Eigen::Index col = 0; col < a.cols(); ++col) {
+      const std::complex<double>* from = a.col(col).data();
+      ComplexF* to = single.col(col).data();
+      for (Eigen::Index row = 0; row < n; ++row) {
+        const double magnitude = std::abs(from[row].real()) + std::abs(from[row].imag());
+        local_in_range = local_in_range && magnitude < kSingleRange;  // false for NaN too
+        local[row] += magnitude;
+        to[row] = ComplexF(static_cast<float>(from[row].real()), static_cast<float>(from[row].imag()));
+      }
+    }
+#pragma omp critical
+    {
+      row_sum += local;
+      in_range = in_range && local_in_range;
+    }
+  }
+  norm_inf = row_sum.maxCoeff();
+  return in_range;
+}
+
+// Largest modulus in each column.
+Eigen::VectorXd column_max(const Eigen::MatrixXcd& m) {
+  return m.cwiseAbs().colwise().maxCoeff().transpose();
+}
+
+}  // namespace
 
 DenseLU::DenseLU(Eigen::MatrixXcd matrix) : lu_(std::move(matrix)) {
   HYDROBEM_VERIFY(lu_.rows() == lu_.cols(), "matrix is " << lu_.rows() << "x" << lu_.cols());
@@ -33,6 +89,71 @@ Eigen::MatrixXcd DenseLU::solve(const Eigen::MatrixXcd& rhs) const {
                           n, pivots_.data(), x.data(), n);
   HYDROBEM_VERIFY(info == 0, "zgetrs argument " << -info << " invalid");
   return x;
+}
+
+RefinedSolution solve_with_refinement(Eigen::MatrixXcd matrix, const Eigen::MatrixXcd& rhs) {
+  HYDROBEM_VERIFY(matrix.rows() == matrix.cols(),
+                  "matrix is " << matrix.rows() << "x" << matrix.cols());
+  HYDROBEM_VERIFY(rhs.rows() == matrix.rows(), "rhs has " << rhs.rows() << " rows");
+  HYDROBEM_VERIFY(rhs.allFinite(), "right-hand side has a non-finite entry");
+  const lapack_int n = static_cast<lapack_int>(matrix.rows());
+  const lapack_int nrhs = static_cast<lapack_int>(rhs.cols());
+  const auto fall_back = [&]() {
+    RefinedSolution out;
+    out.solution = DenseLU(std::move(matrix)).solve(rhs);
+    out.fell_back = true;
+    return out;
+  };
+  if (n == 0 || nrhs == 0) return fall_back();
+
+  MatrixXcf single;
+  double norm_inf = 0.0;
+  if (!to_single_precision(matrix, single, norm_inf)) return fall_back();
+  std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
+  if (LAPACKE_cgetrf_work(LAPACK_COL_MAJOR, n, n, single.data(), n, pivots.data()) != 0) {
+    single.resize(0, 0);
+    return fall_back();  // singular in single precision: let the double LU decide
+  }
+  // d = A_single^-1 r, in single precision.
+  MatrixXcf work(n, nrhs);
+  const auto single_solve = [&](const Eigen::MatrixXcd& r) {
+    work = r.cast<ComplexF>();
+    const lapack_int info = LAPACKE_cgetrs_work(LAPACK_COL_MAJOR, 'N', n, nrhs, single.data(), n,
+                                                pivots.data(), work.data(), n);
+    HYDROBEM_VERIFY(info == 0, "cgetrs argument " << -info << " invalid");
+    return Eigen::MatrixXcd(work.cast<std::complex<double>>());
+  };
+
+  // zcgesv's residual test: column j is at round-off when |r_j| <= |x_j| |A| eps sqrt(n) (max
+  // norms), the backward error of a double-precision LU solve.
+  const double residual_scale =
+      norm_inf * std::numeric_limits<double>::epsilon() * std::sqrt(static_cast<double>(n));
+  RefinedSolution out;
+  out.solution = single_solve(rhs);
+  double previous_correction = std::numeric_limits<double>::infinity();
+  const std::complex<double> one(1.0, 0.0), minus_one(-1.0, 0.0);
+  for (int step = 1; step <= kMaxRefinementSteps; ++step) {
+    // r = b - A x (threaded zgemm).
+    Eigen::MatrixXcd residual = rhs;
+    cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, nrhs, n, &minus_one, matrix.data(),
+                n, out.solution.data(), n, &one, residual.data(), n);
+    const Eigen::VectorXd x_max = column_max(out.solution);
+    if ((column_max(residual).array() <= residual_scale * x_max.array()).all()) return out;
+    const Eigen::MatrixXcd correction = single_solve(residual);
+    out.solution += correction;
+    out.steps = step;
+    // The largest correction relative to its column: converged below kRefinementTolerance;
+    // failing to halve means the refinement does not contract (cond(A) too large).
+    const double relative =
+        (column_max(correction).array() / x_max.array().max(std::numeric_limits<double>::min()))
+            .maxCoeff();
+    if (relative <= kRefinementTolerance) return out;
+    if (!(relative < 0.5 * previous_correction)) break;
+    previous_correction = relative;
+  }
+  single.resize(0, 0);
+  work.resize(0, 0);
+  return fall_back();
 }
 
 }  // namespace hydrobem::panel

@@ -29,12 +29,17 @@ std::vector<std::vector<int>> modes_by_class(const SymmetryGroup& group) {
   return out;
 }
 
-// The generalised normals of the given modes (columns), complex: the right-hand sides of the
+// The generalised normals of each class's modes (columns): the right-hand sides of the
 // radiation problems are -S times these.
-Eigen::MatrixXcd class_normals(const BoundarySurface& s, const std::vector<int>& modes) {
-  Eigen::MatrixXcd out(s.mode_normal.rows(), static_cast<Eigen::Index>(modes.size()));
-  for (std::size_t k = 0; k < modes.size(); ++k) {
-    out.col(static_cast<Eigen::Index>(k)) = s.mode_normal.col(modes[k]).cast<Complex>();
+std::vector<Eigen::MatrixXd> class_normals(const BoundarySurface& s,
+                                           const std::vector<std::vector<int>>& class_modes) {
+  std::vector<Eigen::MatrixXd> out;
+  for (const std::vector<int>& modes : class_modes) {
+    Eigen::MatrixXd normals(s.mode_normal.rows(), static_cast<Eigen::Index>(modes.size()));
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      normals.col(static_cast<Eigen::Index>(k)) = s.mode_normal.col(modes[k]);
+    }
+    out.push_back(std::move(normals));
   }
   return out;
 }
@@ -127,7 +132,10 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   green.K = omega * omega / options.g;
   green.depth = options.depth;
   green.quadrature_tolerance = options.quadrature_tolerance;
-  std::vector<ClassSystem> systems = assemble_influence_matrices(surface, group, green);
+  const auto class_modes = modes_by_class(group);
+  // The radiation right-hand sides -S n_j come out of the assembly; S itself is never stored.
+  std::vector<ClassSystem> systems =
+      assemble_influence_matrices(surface, group, green, class_normals(surface, class_modes));
 
   const Eigen::Index nb = static_cast<Eigen::Index>(surface.body.count());
   const Eigen::Index n = systems.front().system.rows();
@@ -143,14 +151,12 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   result.haskind.setZero(6, nh);
   result.radiation_potential.setZero(nb, 6);
   result.diffraction_potential.resize(static_cast<std::size_t>(group.size()));
-  const auto class_modes = modes_by_class(group);
   for (int c = 0; c < group.size(); ++c) {
     const std::vector<int>& modes = class_modes[static_cast<std::size_t>(c)];
     const Eigen::Index nm = static_cast<Eigen::Index>(modes.size());
     ClassSystem& system = systems[static_cast<std::size_t>(c)];
     Eigen::MatrixXcd rhs(n, nm + nh);
-    rhs.leftCols(nm).noalias() = -system.source * class_normals(surface, modes);
-    system.source.resize(0, 0);  // its memory is not needed for the rest of this class
+    rhs.leftCols(nm) = -system.source_product;
     std::vector<IncidentParts> incident(static_cast<std::size_t>(nh));
 #pragma omp parallel for schedule(dynamic, 1)
     for (Eigen::Index h = 0; h < nh; ++h) {
@@ -160,9 +166,9 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
     for (Eigen::Index h = 0; h < nh; ++h) {
       rhs.col(nm + h) = 4.0 * kPi * incident[static_cast<std::size_t>(h)].potential;
     }
-    // The matrix is factorised in place (moved into the LU, not copied).
-    const DenseLU lu(std::move(system.system));
-    const Eigen::MatrixXcd solution = lu.solve(rhs);
+    // Single-precision LU and refinement in double (panel/dense_lu.hpp): the double-precision
+    // solution in about half the time of zgetrf. The matrix is moved in, not copied.
+    const Eigen::MatrixXcd solution = solve_with_refinement(std::move(system.system), rhs).solution;
 
     for (Eigen::Index k = 0; k < nm; ++k) {
       const Eigen::VectorXcd phi_j = solution.col(k).head(nb);
@@ -213,14 +219,15 @@ Matrix6d limit_added_mass(const BoundarySurface& surface, GreenFunctionChoice::K
   GreenFunctionChoice green;
   green.kind = limit;
   green.depth = options.depth;  // finite depth: the sea-bed images (green/finite_depth_limits.hpp)
-  std::vector<ClassSystem> systems = assemble_influence_matrices(surface, group, green);
-  Matrix6d added_mass = Matrix6d::Zero();
   const auto class_modes = modes_by_class(group);
+  std::vector<ClassSystem> systems =
+      assemble_influence_matrices(surface, group, green, class_normals(surface, class_modes));
+  Matrix6d added_mass = Matrix6d::Zero();
   for (int c = 0; c < group.size(); ++c) {
     const std::vector<int>& modes = class_modes[static_cast<std::size_t>(c)];
     ClassSystem& system = systems[static_cast<std::size_t>(c)];
-    const Eigen::MatrixXcd rhs = -system.source * class_normals(surface, modes);
-    const Eigen::MatrixXcd solution = DenseLU(std::move(system.system)).solve(rhs);
+    const Eigen::MatrixXcd rhs = -system.source_product;
+    const Eigen::MatrixXcd solution = solve_with_refinement(std::move(system.system), rhs).solution;
     for (std::size_t k = 0; k < modes.size(); ++k) {
       for (int i : modes) {
         added_mass(i, modes[k]) =

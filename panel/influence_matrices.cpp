@@ -1,13 +1,11 @@
 #include "panel/influence_matrices.hpp"
 
 #include <omp.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
-#include <cstdint>
 #include <optional>
 
 #include "core/error.hpp"
@@ -16,6 +14,7 @@
 #include "green/finite_depth_limits.hpp"
 #include "green/panel_quadrature.hpp"
 #include "green/rankine_panel.hpp"
+#include "panel/huge_pages.hpp"
 
 namespace hydrobem::panel {
 namespace {
@@ -27,23 +26,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kLidDiagonal = 4.0 * kPi;
 
 Vec3 reflect_about_free_surface(const Vec3& x) { return {x.x(), x.y(), -x.z()}; }
-
-// Asks Linux for transparent huge pages (2 MiB) on a matrix before its first touch: one page fault
-// per 2 MiB instead of per 4 KiB. Faulting in the fresh matrices 4 KiB at a time took ~15% of a
-// 4000-panel frequency on the development machine (perf; a virtual machine, where each fault is
-// costly). Only a hint: where huge pages are off or unsupported, nothing changes.
-void advise_huge_pages(Eigen::MatrixXcd& matrix) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;
-  const auto first = reinterpret_cast<std::uintptr_t>(matrix.data());
-  const std::uintptr_t begin = (first + kHugePage - 1) & ~(kHugePage - 1);
-  const std::uintptr_t end =
-      (first + static_cast<std::uintptr_t>(matrix.size()) * sizeof(Complex)) & ~(kHugePage - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)matrix;
-#endif
-}
 
 // S and D of one body panel at one field point, for the chosen Green function (a lid panel: its
 // integral int G dS in S, D unused).
@@ -75,6 +57,7 @@ class InfluenceAssembler {
     quadrature_.tolerance = green.quadrature_tolerance;
     quadrature_.max_order = 10;
     image_sign_ = green.kind == GreenFunctionChoice::Kind::InfiniteFrequency ? -1.0 : 1.0;
+    inv_K_ = 1.0 / green.K;
     // The centroid rule's relative error is about (size / d')^2 / 24: below the tolerance when
     // size / d' < sqrt(24 tolerance).
     wave_one_point_ratio_ = std::sqrt(24.0 * green.quadrature_tolerance);
@@ -110,12 +93,12 @@ class InfluenceAssembler {
     if (green_.kind != GreenFunctionChoice::Kind::Wave || finite_) return false;
     const std::size_t nb = surface_.body.count();
     if (b < nb) {
-      const double scale = std::min((reflect_about_free_surface(x) - surface_.body.centroid[b]).norm(),
-                                    1.0 / green_.K);
+      const double scale =
+          std::min((reflect_about_free_surface(x) - surface_.body.centroid[b]).norm(), inv_K_);
       return surface_.body.size[b] / scale < 0.5;
     }
     const std::size_t l = b - nb;
-    const double scale = std::min((x - surface_.lid.multipole[l].centroid).norm(), 1.0 / green_.K);
+    const double scale = std::min((x - surface_.lid.multipole[l].centroid).norm(), inv_K_);
     return surface_.lid.size[l] < 0.5 * scale;
   }
 
@@ -168,7 +151,7 @@ class InfluenceAssembler {
     auto integrand = [&](const Vec3& xi) { return wave_green(x, xi); };
     Complex wave;
     const green::PanelMultipole& m = surface_.lid.multipole[l];
-    const double scale = std::min((x - m.centroid).norm(), 1.0 / green_.K);
+    const double scale = std::min((x - m.centroid).norm(), inv_K_);
     if (self) {
       // Both points on the free surface: G_wave ~ log R at xi = x (Duffy-graded rule).
       wave = green::integrate_singular(panel, x, 6, 8, integrand);
@@ -277,8 +260,7 @@ class InfluenceAssembler {
     auto integrand = [&](const Vec3& xi) { return wave_kernel(x, xi, n); };
     const Vec3 x_image = reflect_about_free_surface(x);
     // The wave part also oscillates with wavelength 2 pi / K: count that as a length scale.
-    const double scale =
-        std::min((x_image - surface_.body.centroid[j]).norm(), 1.0 / green_.K);
+    const double scale = std::min((x_image - surface_.body.centroid[j]).norm(), inv_K_);
     const double ratio = size / scale;
     if (!finite_ && ratio < 0.5) {
       const green::PanelMultipole& m = surface_.body.multipole[j];
@@ -298,6 +280,7 @@ class InfluenceAssembler {
   GreenFunctionChoice green_;
   green::PanelQuadratureOptions quadrature_;
   double image_sign_ = 1.0;
+  double inv_K_ = 0.0;  // 1 / K (m): the wave part's length scale (inf for the limits, K = 0)
   double wave_one_point_ratio_ = 0.1;
   std::optional<green::FiniteDepthGreen> finite_;  // set in finite water depth
   std::optional<green::FiniteDepthLimitGreen> limit_;  // a zero/infinite limit in finite depth
@@ -311,22 +294,24 @@ Eigen::Vector2cd centroid_rule_from_terms(const green::WaveTerms& t, const Vec3&
   const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
   const double R = std::sqrt(px * px + py * py);
   const double v = std::min(x.z() + centroid.z(), 0.0);
-  const double r2 = R * R + v * v, inv_r = 1.0 / std::sqrt(r2);
+  const double r2 = R * R + v * v, r = std::sqrt(r2), inv_r = 1.0 / r;
   const double inv_r3 = inv_r * inv_r * inv_r, inv_r5 = inv_r3 * inv_r * inv_r;
   const Complex g = t.G, g_R = t.dG_dR, g_v = t.dG_dv;
   const Complex g_vv = K * g_v - 2.0 * K * v * inv_r3;
   const Complex g_Rv = K * g_R - 2.0 * K * R * inv_r3;
   // Near the axis (R < 1e-3 r') use the limits R -> 0: G_R / R -> G_RR = -G_vv / 2, G_RRR -> 0.
-  const bool on_axis = R < 1e-3 * std::sqrt(r2);
-  const double ux = on_axis ? 1.0 : px / R, uy = on_axis ? 0.0 : py / R;  // rho_hat
-  const Complex g_R_over_R = on_axis ? -0.5 * g_vv : g_R / R;
+  // (One division for 1/R; the divisions by R below are products with it.)
+  const bool on_axis = R < 1e-3 * r;
+  const double inv_R = on_axis ? 0.0 : 1.0 / R;
+  const double ux = on_axis ? 1.0 : px * inv_R, uy = on_axis ? 0.0 : py * inv_R;  // rho_hat
+  const Complex g_R_over_R = on_axis ? -0.5 * g_vv : g_R * inv_R;
   const Complex g_RR = -g_R_over_R - g_vv;
   const Complex g_vvv = K * g_vv - 2.0 * K * inv_r3 + 6.0 * K * v * v * inv_r5;
   const Complex g_Rvv = K * g_Rv + 6.0 * K * R * v * inv_r5;
   const Complex g_RRv = K * g_RR - 2.0 * K * inv_r3 + 6.0 * K * R * R * inv_r5;
   const Complex g_Rv_over_R = K * g_R_over_R - 2.0 * K * inv_r3;
   // (G_RR - G_R / R) / R and G_RRR = -(G_RR - G_R / R) / R - G_Rvv; both O(R) near the axis.
-  const Complex shear = on_axis ? Complex(0.0) : (g_RR - g_R_over_R) / R;
+  const Complex shear = on_axis ? Complex(0.0) : (g_RR - g_R_over_R) * inv_R;
   const Complex g_RRR = -shear - g_Rvv;
   // Q in blocks: horizontal A2, mixed b, vertical c; p = rho_hat . A2 rho_hat, q = rho_hat . b.
   const double a_xx = Q(0, 0), a_xy = Q(0, 1), a_yy = Q(1, 1), b_x = Q(0, 2), b_y = Q(1, 2);
@@ -360,38 +345,73 @@ constexpr double kReciprocityTolerance = 1e-10;
 // written column by column (the matrices are column-major).
 constexpr Eigen::Index kTile = 32;
 
+// Where the source entries S of a tile go: into the matrix S itself (no multipliers), or, for
+// each class c, into the product S M_c of this column tile alone, partial[c].middleCols(J m_c,
+// m_c) for the column tile J (summed over J in order once every tile is written).
+struct SourceTarget {
+  const std::vector<Eigen::MatrixXd>* multipliers = nullptr;  // per class: Nb x m_c; null: store S
+  std::vector<Eigen::MatrixXcd>* partial = nullptr;            // per class: n x (tiles m_c)
+};
+
 // Writes one tile (rows r0.., columns c0.., `values` laid out [image][local column][local row])
-// of every class: source = sum_m chi(c, m) S_m, system = 4 pi I - sum_m chi(c, m) D_m in the
-// body columns and K sum_m chi(c, m) L_m (+ 4 pi on the diagonal, kLidDiagonal) in the lid ones.
+// of every class: source = sum_m chi(c, m) S_m (or its product with the multipliers), system =
+// 4 pi I - sum_m chi(c, m) D_m in the body columns and K sum_m chi(c, m) L_m (+ 4 pi on the
+// diagonal, kLidDiagonal) in the lid ones. `scratch` holds kTile x (largest m_c) entries.
 void write_tile(const Influence* values, Eigen::Index r0, Eigen::Index r1, Eigen::Index c0,
                 Eigen::Index c1, Eigen::Index nb, double K,
-                const std::array<std::array<double, 4>, 4>& chi, std::vector<ClassSystem>& out) {
+                const std::array<std::array<double, 4>, 4>& chi, const SourceTarget& sources,
+                Complex* scratch, std::vector<ClassSystem>& out) {
   const int classes = static_cast<int>(out.size());
   const std::size_t image_stride = static_cast<std::size_t>(kTile * kTile);
   for (int c = 0; c < classes; ++c) {
     ClassSystem& target = out[static_cast<std::size_t>(c)];
     const auto& chi_c = chi[static_cast<std::size_t>(c)];
+    const Eigen::MatrixXd* multipliers =
+        sources.multipliers ? &(*sources.multipliers)[static_cast<std::size_t>(c)] : nullptr;
+    const Eigen::Index m = multipliers ? multipliers->cols() : 0;
+    // scratch[k kTile + local row]: this tile's part of (S M_c)(row, k).
+    std::fill(scratch, scratch + static_cast<std::size_t>(m * kTile), Complex(0.0, 0.0));
     for (Eigen::Index col = c0; col < c1; ++col) {
       const Influence* column = values + static_cast<std::size_t>((col - c0) * kTile);
       for (Eigen::Index row = r0; row < r1; ++row) {
         const std::size_t k = static_cast<std::size_t>(row - r0);
         Complex S{0.0, 0.0}, D{0.0, 0.0};
-        for (int m = 0; m < classes; ++m) {
-          const Influence& f = column[static_cast<std::size_t>(m) * image_stride + k];
-          S += chi_c[static_cast<std::size_t>(m)] * f.S;
-          D += chi_c[static_cast<std::size_t>(m)] * f.D;
+        for (int im = 0; im < classes; ++im) {
+          const Influence& f = column[static_cast<std::size_t>(im) * image_stride + k];
+          S += chi_c[static_cast<std::size_t>(im)] * f.S;
+          D += chi_c[static_cast<std::size_t>(im)] * f.D;
         }
         const double diagonal = row == col ? 4.0 * kPi : 0.0;
         if (col < nb) {
-          target.source(row, col) = S;
+          if (multipliers) {
+            for (Eigen::Index q = 0; q < m; ++q) {
+              scratch[static_cast<std::size_t>(q * kTile) + k] += S * (*multipliers)(col, q);
+            }
+          } else {
+            target.source(row, col) = S;
+          }
           target.system(row, col) = -D + diagonal;
         } else {
           target.system(row, col) = K * S + (row == col ? kLidDiagonal : 0.0);
         }
       }
     }
+    if (m > 0) {
+      Eigen::MatrixXcd& partial = (*sources.partial)[static_cast<std::size_t>(c)];
+      const Eigen::Index first = (c0 / kTile) * m;
+      for (Eigen::Index q = 0; q < m; ++q) {
+        for (Eigen::Index row = r0; row < r1; ++row) {
+          partial(row, first + q) = scratch[static_cast<std::size_t>(q * kTile + (row - r0))];
+        }
+      }
+    }
   }
 }
+
+// The assembly, storing S or (multipliers given) only its products with them.
+std::vector<ClassSystem> assemble(const BoundarySurface& surface, const SymmetryGroup& group,
+                                  const GreenFunctionChoice& green,
+                                  const std::vector<Eigen::MatrixXd>* multipliers);
 
 }  // namespace
 
@@ -403,15 +423,38 @@ Eigen::Vector2cd deep_water_wave_centroid_rule(const Vec3& x, const Vec3& centro
 
 double influence_memory_bytes(const BoundarySurface& surface, const SymmetryGroup& group) {
   const double n = static_cast<double>(surface.unknowns());
-  const double nb = static_cast<double>(surface.body.count());
-  // Per class: system n x n and source n x nb (complex double), plus one n x n of headroom (the
-  // LU factorises in place; right-hand sides, solutions and workspace are far smaller).
-  return group.size() * (n * n + n * nb) * 16.0 + n * n * 16.0;
+  // Per class: the system n x n (complex double); S is not stored (solve_frequency asks for its
+  // products with the normals only). Plus one n x n of headroom: the solve's single-precision
+  // copy (n^2 x 8 bytes, panel/dense_lu.hpp) and the assembly's partial products (6 n^2 / 32
+  // entries); right-hand sides, solutions and workspace are far smaller.
+  return group.size() * n * n * 16.0 + n * n * 16.0;
 }
 
 std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surface,
                                                      const SymmetryGroup& group,
                                                      const GreenFunctionChoice& green) {
+  return assemble(surface, group, green, nullptr);
+}
+
+std::vector<ClassSystem> assemble_influence_matrices(
+    const BoundarySurface& surface, const SymmetryGroup& group, const GreenFunctionChoice& green,
+    const std::vector<Eigen::MatrixXd>& source_multipliers) {
+  HYDROBEM_VERIFY(static_cast<int>(source_multipliers.size()) == group.size(),
+                  source_multipliers.size() << " multiplier matrices for " << group.size()
+                                            << " symmetry classes");
+  for (const Eigen::MatrixXd& m : source_multipliers) {
+    HYDROBEM_VERIFY(m.rows() == static_cast<Eigen::Index>(surface.body.count()),
+                    "multipliers have " << m.rows() << " rows for " << surface.body.count()
+                                        << " body panels");
+  }
+  return assemble(surface, group, green, &source_multipliers);
+}
+
+namespace {
+
+std::vector<ClassSystem> assemble(const BoundarySurface& surface, const SymmetryGroup& group,
+                                  const GreenFunctionChoice& green,
+                                  const std::vector<Eigen::MatrixXd>* multipliers) {
   if (green.kind == GreenFunctionChoice::Kind::Wave) {
     HYDROBEM_VERIFY(green.K > 0.0, "K = " << green.K);
   }
@@ -421,13 +464,24 @@ std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surf
   const Eigen::Index n = nb + nl;
   const int classes = group.size();
 
+  const Eigen::Index tiles = (n + kTile - 1) / kTile;
   std::vector<ClassSystem> out(static_cast<std::size_t>(classes));
-  for (auto& c : out) {  // every entry is written below: no zeroing pass
-    c.system.resize(n, n);
-    c.source.resize(n, nb);
-    advise_huge_pages(c.system);
-    advise_huge_pages(c.source);
+  std::vector<Eigen::MatrixXcd> partial;  // per class: n x (tiles m_c), every entry written below
+  Eigen::Index max_multipliers = 0;
+  for (int c = 0; c < classes; ++c) {  // every entry is written below: no zeroing pass
+    ClassSystem& system = out[static_cast<std::size_t>(c)];
+    system.system.resize(n, n);
+    advise_huge_pages(system.system);
+    if (multipliers) {
+      const Eigen::Index m = (*multipliers)[static_cast<std::size_t>(c)].cols();
+      partial.emplace_back(n, tiles * m);
+      max_multipliers = std::max(max_multipliers, m);
+    } else {
+      system.source.resize(n, nb);
+      advise_huge_pages(system.source);
+    }
   }
+  const SourceTarget sources{multipliers, &partial};
   const InfluenceAssembler assembler(surface, green);
   std::array<std::array<double, 4>, 4> chi{};
   for (int c = 0; c < classes; ++c) {
@@ -447,7 +501,6 @@ std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surf
     reciprocal[static_cast<std::size_t>(k)] =
         (set.centroid[i] - set.multipole[i].centroid).norm() <= kReciprocityTolerance * set.size[i];
   }
-  const Eigen::Index tiles = (n + kTile - 1) / kTile;
   std::vector<std::array<Eigen::Index, 2>> tile_pairs;
   for (Eigen::Index I = 0; I < tiles; ++I) {
     for (Eigen::Index J = I; J < tiles; ++J) tile_pairs.push_back({I, J});
@@ -460,6 +513,7 @@ std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surf
     std::vector<Influence> values(2 * static_cast<std::size_t>(classes) * tile_size);
     Influence* forward_values = values.data();
     Influence* backward_values = values.data() + static_cast<std::size_t>(classes) * tile_size;
+    std::vector<Complex> scratch(static_cast<std::size_t>(kTile * max_multipliers));
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t p = 0; p < tile_pairs.size(); ++p) {
       const Eigen::Index r0 = tile_pairs[p][0] * kTile, r1 = std::min(n, r0 + kTile);
@@ -493,12 +547,23 @@ std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surf
           }
         }
       }
-      write_tile(forward_values, r0, r1, c0, c1, nb, green.K, chi, out);
-      if (!diagonal) write_tile(backward_values, c0, c1, r0, r1, nb, green.K, chi, out);
+      write_tile(forward_values, r0, r1, c0, c1, nb, green.K, chi, sources, scratch.data(), out);
+      if (!diagonal) {
+        write_tile(backward_values, c0, c1, r0, r1, nb, green.K, chi, sources, scratch.data(), out);
+      }
     }
+  }
+  // The products: the column tiles' parts summed in order (the lid's column tiles hold zeros).
+  for (std::size_t c = 0; c < partial.size(); ++c) {
+    const Eigen::Index m = (*multipliers)[c].cols();
+    Eigen::MatrixXcd& product = out[c].source_product;
+    product = partial[c].leftCols(m);
+    for (Eigen::Index J = 1; J < tiles; ++J) product += partial[c].middleCols(J * m, m);
   }
   return out;
 }
+
+}  // namespace
 
 Eigen::Vector2cd wave_green_and_source_derivative(const green::FiniteDepthGreen* finite, double K,
                                                   const Eigen::Vector3d& x, const Eigen::Vector3d& xi,

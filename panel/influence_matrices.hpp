@@ -57,6 +57,9 @@ struct GreenFunctionChoice {
 struct ClassSystem {
   Eigen::MatrixXcd system;  // (Nb + Nl) x (Nb + Nl)
   Eigen::MatrixXcd source;  // (Nb + Nl) x Nb: S of the body panels at every collocation point
+  // (Nb + Nl) x m: S times the class's source multipliers, when the assembly was asked for the
+  // products only (then `source` is empty).
+  Eigen::MatrixXcd source_product;
 };
 
 // Uses the lid only for Kind::Wave (the limits have no irregular frequencies). Multithreaded
@@ -67,6 +70,16 @@ struct ClassSystem {
 std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surface,
                                                      const SymmetryGroup& group,
                                                      const GreenFunctionChoice& green);
+
+// The same, but of S it keeps only the products S * source_multipliers[c] (real, Nb x m_c, one per
+// class) in ClassSystem::source_product; ClassSystem::source stays empty. With the generalised
+// normals of the class's modes as multipliers these are the radiation right-hand sides (up to
+// sign), and the (Nb + Nl) x Nb matrix S is never stored: half the memory the assembly would
+// write and fault in. Summed in a fixed order (column tiles in turn), so the result does not
+// depend on the threads.
+std::vector<ClassSystem> assemble_influence_matrices(
+    const BoundarySurface& surface, const SymmetryGroup& group, const GreenFunctionChoice& green,
+    const std::vector<Eigen::MatrixXd>& source_multipliers);
 
 // (G_wave, dG_wave/dn_xi): the wave part at the field point x of a unit source at xi and its
 // derivative along the source normal n, d/dxi_h = -dG/dR (x - xi)_h / R and d/dzeta (deep water:
@@ -92,7 +105,8 @@ Eigen::Vector2cd deep_water_wave_centroid_rule(const Eigen::Vector3d& x,
                                                const Eigen::Matrix3d& second_moment,
                                                const Eigen::Vector3d& normal, double K);
 
-// Bytes the matrices of one frequency need (all classes, system + source + LU workspace).
+// Bytes the matrices of one solve_frequency need (all classes: the systems, the source products,
+// the solve's single-precision copy).
 double influence_memory_bytes(const BoundarySurface& surface, const SymmetryGroup& group);
 
 }  // namespace hydrobem::panel

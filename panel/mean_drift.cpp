@@ -1,7 +1,10 @@
 #include "panel/mean_drift.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <utility>
 
@@ -173,24 +176,87 @@ SurfaceGradient full_body_gradient(const BoundarySurface& s, const SymmetryGroup
   return SurfaceGradient(full, o.neighbour_min_cosine, o.min_stencil);
 }
 
-// A waterline segment of the full body: an edge of a body panel with both ends on z = 0.
+// A waterline segment of the full body: an edge of a body panel with both ends on z = 0, and the
+// body's unit normal AT the waterline (out of the body).
 struct WaterlineSegment {
   std::size_t panel = 0;  // full-body index
   Vec3 a, b;
+  Vec3 normal;
 };
 
+// The body normal at the waterline edge of a waterline quad. A flat panel's normal is the body's
+// normal near its centroid, a distance d_c below the waterline along the surface; on a flared or
+// curved hull it differs from the waterline normal by O(panel size), which tilts the waterline
+// force and gives a spurious vertical force and roll/pitch moment of the same order (a floating
+// hemisphere, whose waterline normal is horizontal, has no mean pitch moment about its centre:
+// with the centroid normals we find 0.054, 0.026 and 0.017 (F / rho g A^2 R) at 400, 1600 and 3600
+// panels, omega = 3 rad/s). So the normal is extrapolated linearly along the surface from the
+// panel and its neighbour below it (across the edge opposite the waterline, centroid at d_b):
+//     n_WL = n_c + (n_c - n_b) d_c / (d_b - d_c),   normalised,
+// second-order accurate on a smooth hull. Across a sharp edge (normals closer than
+// `min_cosine`), for a triangle, or without a neighbour, the panel's own normal stays.
+// The panels on each side of an edge, keyed by its two ends (rounded to `resolution`, in either
+// order).
+using EdgeKey = std::array<long long, 6>;
+EdgeKey edge_key(const Vec3& p, const Vec3& q, double resolution) {
+  std::array<long long, 3> a{}, b{};
+  for (int i = 0; i < 3; ++i) {
+    a[static_cast<std::size_t>(i)] = std::llround(p[i] / resolution);
+    b[static_cast<std::size_t>(i)] = std::llround(q[i] / resolution);
+  }
+  if (b < a) std::swap(a, b);
+  return {a[0], a[1], a[2], b[0], b[1], b[2]};
+}
+using EdgeMap = std::map<EdgeKey, std::vector<std::size_t>>;
+
+Vec3 waterline_normal(const std::vector<FullPanel>& panels,
+                      const std::vector<std::array<Vec3, 4>>& corners, const EdgeMap& edges,
+                      double resolution, std::size_t k, const Vec3& a, const Vec3& b, int edge,
+                      double min_cosine) {
+  const FullPanel& f = panels[k];
+  const auto& c = corners[k];
+  if (c[3] == c[2]) return f.normal;
+  const auto found = edges.find(edge_key(c[static_cast<std::size_t>((edge + 2) % 4)],
+                                         c[static_cast<std::size_t>((edge + 3) % 4)], resolution));
+  if (found == edges.end() || found->second.size() != 2) return f.normal;
+  const FullPanel& g = panels[found->second[0] == k ? found->second[1] : found->second[0]];
+  if (g.normal.dot(f.normal) < min_cosine) return f.normal;
+  const Vec3 s = (b - a).normalized();
+  const auto distance = [&](const Vec3& x) { return ((x - a) - (x - a).dot(s) * s).norm(); };
+  const double d_c = distance(f.centroid), d_b = distance(g.centroid);
+  if (!(d_b > d_c)) return f.normal;
+  return (f.normal + (f.normal - g.normal) * (d_c / (d_b - d_c))).normalized();
+}
+
 std::vector<WaterlineSegment> waterline(const BoundarySurface& s, const SymmetryGroup& group,
-                                        const std::vector<FullPanel>& panels) {
+                                        const std::vector<FullPanel>& panels, double min_cosine) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const FullPanel& f : panels) smallest = std::min(smallest, f.size);
+  const double resolution = 1e-6 * smallest;
+  std::vector<std::array<Vec3, 4>> corners;
+  corners.reserve(panels.size());
+  EdgeMap edges;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    std::array<Vec3, 4> c = s.body.corners[panels[k].stored];
+    for (Vec3& x : c) x = group.reflect(x, panels[k].image);
+    corners.push_back(c);
+    const int count = c[3] == c[2] ? 3 : 4;
+    for (int e = 0; e < count; ++e) {
+      edges[edge_key(c[static_cast<std::size_t>(e)], c[static_cast<std::size_t>((e + 1) % count)], resolution)]
+          .push_back(k);
+    }
+  }
   std::vector<WaterlineSegment> out;
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    const auto& corners = s.body.corners[panels[k].stored];
+    const auto& c = corners[k];
     const double tolerance = 1e-6 * panels[k].size;
-    const int count = corners[3] == corners[2] ? 3 : 4;
+    const int count = c[3] == c[2] ? 3 : 4;
     for (int e = 0; e < count; ++e) {
-      const Vec3& a = corners[static_cast<std::size_t>(e)];
-      const Vec3& b = corners[static_cast<std::size_t>((e + 1) % count)];
+      const Vec3& a = c[static_cast<std::size_t>(e)];
+      const Vec3& b = c[static_cast<std::size_t>((e + 1) % count)];
       if (std::abs(a.z()) <= tolerance && std::abs(b.z()) <= tolerance && (a - b).norm() > tolerance) {
-        out.push_back({k, group.reflect(a, panels[k].image), group.reflect(b, panels[k].image)});
+        out.push_back({k, a, b,
+                       waterline_normal(panels, corners, edges, resolution, k, a, b, e, min_cosine)});
       }
     }
   }
@@ -284,7 +350,7 @@ NearFieldColumn near_field_drift(const std::vector<FullPanel>& panels,
   for (const WaterlineSegment& w : segments) {
     const FullPanel& f = panels[w.panel];
     const double length = (w.b - w.a).norm();
-    const double slant = std::sqrt(std::max(1.0 - f.normal.z() * f.normal.z(), 1e-12));
+    const double slant = std::sqrt(std::max(1.0 - w.normal.z() * w.normal.z(), 1e-12));
     for (double u : {0.5 - gauss, 0.5 + gauss}) {
       const Vec3 x = w.a + u * (w.b - w.a);
       const Complex phi = first.potential[static_cast<Eigen::Index>(w.panel)] +
@@ -292,7 +358,7 @@ NearFieldColumn near_field_drift(const std::vector<FullPanel>& panels,
       const Complex zeta = -kI * omega / o.g * phi;
       const Complex zeta_r = zeta - (xi[2] + alpha.x() * x.y() - alpha.y() * x.x());
       out.waterline -= 0.25 * o.rho * o.g * std::norm(zeta_r) * 0.5 * length / slant *
-                       rigid_body_normal(x, f.normal);
+                       rigid_body_normal(x, w.normal);
     }
   }
   // The first-order hydrodynamic load (F1, M1) turned with the body: (1/2) Re{alpha x F1*} and
@@ -400,7 +466,8 @@ MeanDrift compute_mean_drift(const BoundarySurface& surface, const FrequencyResu
   }
   const std::vector<FullPanel> panels = unfold(surface, group);
   const SurfaceGradient gradient = full_body_gradient(surface, group, panels, drift);
-  const std::vector<WaterlineSegment> segments = waterline(surface, group, panels);
+  const std::vector<WaterlineSegment> segments =
+      waterline(surface, group, panels, drift.neighbour_min_cosine);
   const bool deep = !std::isfinite(options.depth);
   const double K = result.omega * result.omega / options.g;
 

@@ -1,6 +1,8 @@
 #pragma once
 // Mean (second-order, time-averaged) drift force and moment in regular waves, per unit wave
-// amplitude squared (N/m^2, N m/m^2), about the body origin, in the earth-fixed frame (DESIGN.md
+// amplitude squared (N/m^2, N m/m^2), about the FIXED body origin (WAMIT's .9 rows I = 4..6; its
+// rows I = -4..-6 are about the moving origin, less (1/2) Re{xi x F1*} with F1 the body's
+// first-order inertia force), in the earth-fixed frame (DESIGN.md
 // conventions: e^{iwt}, heading beta = direction of propagation). Two independent ways, as
 // WAMIT's .8 and .9:
 //
@@ -23,7 +25,10 @@
 // relative wave elevation at the waterline WL (zeta = -(i w / g) phi at z = 0) and mean(Re a Re b)
 // = Re(a b*) / 2. The terms (NearFieldTerms):
 //     velocity_squared  (rho / 4) int_S |grad phi|^2 N dS
-//     waterline        -(rho g / 4) oint_WL |zeta_r|^2 N / sqrt(1 - n_z^2) dl
+//     waterline        -(rho g / 4) oint_WL |zeta_r|^2 N / sqrt(1 - n_z^2) dl, with n the body's
+//                       normal AT the waterline (extrapolated from the waterline panel and the one
+//                       below it: a panel's own normal is tilted by O(h) on a curved hull, which
+//                       gave a spurious heave force and roll/pitch moment of that order)
 //     moved_pressure    (rho / 2) int_S Re{X* . i w grad phi} N dS
 //     rotation          (1/2) Re{alpha x F1*}, moments (1/2) Re{xi x F1* + alpha x M1*}, with
 //                       (F1, M1) = X_exc + (w^2 A - i w B) xi the first-order HYDRODYNAMIC load

@@ -2,11 +2,17 @@
 # The seed experiment end to end (seed/passing-ship-paper.txt, docs/passing-ship.md), from the
 # repository root with the program scripts/build.sh built:
 #
-#   bash scripts/seed-experiment.sh                 # about 10 minutes on 2 cores
-#   bash scripts/seed-experiment.sh --convergence   # also the seed's Figure 8 (much longer)
+#   bash scripts/seed-experiment.sh                 # steps 1-4
+#   bash scripts/seed-experiment.sh --convergence   # and step 5, the seed's Figure 8
+#
+# Runtimes on this 2-core machine (13 Dec 2026): step 1, the 6748-panel tables, 20-25 min of CPU
+# (10-13 min on idle cores, an hour under a load of 15); steps 2-4 with the tables made: wake 40 s,
+# synthesize 2.5 min, replay and spectra 2 min, diagnose 8 min, under a load of 15; step 5: 45 min
+# 45 s wall and 608 s of CPU under a load of 15-20 (about 5-10 min on idle cores).
 #
 # 1. tables over the wake's headings  hydrobem solve cases/esso-osaka/wake-headings.toml
-#                                     (skipped when results/esso_osaka_wake.1 is newer than the file)
+#                                     (6748 panels; skipped when results/esso_osaka_wake.1 is newer
+#                                     than the file)
 # 2. the Aurora's wake and suction    hydrobem wake cases/esso-osaka/passing-ship.toml
 # 3. the seed-like experiment         hydrobem synthesize cases/esso-osaka/seed-synthesis.toml
 #                                     T01-T10, gauge S1, six motions, 25 Hz, the directional truth
@@ -18,7 +24,12 @@
 #                 (Figures 9-11); RAOs from the 10 largest DFT values and the pooled H1 against the
 #                 computed RAOs at 240-260 deg (Figures 12-13)
 #      diagnosis.json, diagnosis/   hydrobem diagnose, when the program has it
-#    Figure 8 (roll RAO against panel count): --convergence runs hydrobem convergence.
+# 5. Figure 8 (--convergence)          hydrobem convergence cases/esso-osaka/convergence.toml
+#      the roll RAO (and every other table) at 1000, 2000, 4000 and 6748 panels, ten frequencies
+#      0.5-3 Hz (across the roll and pitch resonances, 0.8 and 0.95 Hz, and in the wake's band),
+#      headings 250 deg (the paper's crest at 20 deg) and 190-260 deg; into
+#      cases/esso-osaka/results/: esso_osaka_convergence.csv and .svg (|xi4| at 250 deg is Figure 8)
+#      and figure8_roll_rao.csv (f in Hz, |roll RAO| in deg/m at 250 deg, a column per mesh).
 # Environment: HYDROBEM = the program (default build/apps/hydrobem).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -61,8 +72,14 @@ if "$hydrobem" diagnose --help > /dev/null 2>&1; then
 fi
 
 if $convergence; then
-  step "5/5 Figure 8: roll RAO against panel count (hydrobem convergence)"
-  "$hydrobem" convergence $case_dir/run.toml --panels 1000,2000,4000,6748
+  step "5/5 Figure 8: roll RAO against panel count (hydrobem convergence $case_dir/convergence.toml)"
+  "$hydrobem" convergence $case_dir/convergence.toml --panels 1000,2000,4000,6748 --quiet
+  # The roll rows at 250 deg of the study's table, in the seed's units (Hz, deg/m).
+  awk -F, 'NR == 1 { printf "f_hz"; for (i = 5; i <= NF && $i ~ /^panels_/; ++i) { printf ",roll_deg_per_m_%s", substr($i, 8); last = i }; print ""; next }
+           $1 == "rao_abs" && $2 == 4 && $4 == 250 { printf "%.4f", $3 / (2 * 3.141592653589793)
+             for (i = 5; i <= last; ++i) printf ",%.6g", $i * 180 / 3.141592653589793; print "" }' \
+    $results/esso_osaka_convergence.csv > $results/figure8_roll_rao.csv
+  echo "Figure 8: $results/esso_osaka_convergence.svg, $results/figure8_roll_rao.csv"
 else
   step "5/5 Figure 8 skipped (--convergence runs it)"
 fi

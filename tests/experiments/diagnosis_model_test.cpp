@@ -1,6 +1,6 @@
 // The diagnosis's own parts on data made by its own frequency-domain forward model (inverse-crime
 // unit tests; the detection tests on the time-domain truth of synthesize_experiment are in
-// diagnosis_detection_test.cpp): the forward model without effects is the replay, each cause's
+// detection_*_test.cpp): the forward model without effects is the replay, each cause's
 // fit recovers what was put in, and the noise rule's statistics are right.
 #include <cmath>
 #include <numbers>

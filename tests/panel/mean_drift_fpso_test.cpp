@@ -123,6 +123,38 @@ TEST_F(FpsoDriftAtTheHeadSeasPeak, NearFieldSurgeAndHeaveInHeadSeasMatchWamitPre
   for (int mode : {2, 4, 6}) EXPECT_NEAR(ours(mode, 0), 0.0, 1e-6 * std::abs(ours(5, 0))) << "mode " << mode;
 }
 
+TEST_F(FpsoDriftAtTheHeadSeasPeak, WamitsTwoMomentRowsDifferByTheFirstOrderForceOnTheMovedOrigin) {
+  // fpso.9 gives each drift moment twice, as mode I = 4..6 and I = -4..-6. Their difference is
+  // (1/2) Re{xi x F1*}, F1 = -w^2 (M xi)_{1..3} the first-order force on the free body (its
+  // inertia load): the moment about the fixed origin (I > 0, what compute_mean_drift returns)
+  // against the moment about the body's own moving origin (I < 0), M_moved = M_fixed - xi x F1.
+  // The other candidate, axes turning with the body ((1/2) Re{alpha x M1*}), is 1.9 in beam-seas
+  // roll against WAMIT's -36.1. With our RAOs we find beam-seas roll -35.77 (WAMIT -36.09),
+  // head-seas pitch -5.72 (-5.63), 140-degree roll, pitch, yaw 5.19, -4.74, -2.62 (5.38, -4.11,
+  // -2.71), beam-seas pitch and yaw -0.68, 1.23 (-1.73, 1.26): within 0.04 of the largest.
+  constexpr double kRouteTolerance = 0.04;
+  // fpso.9 at T = 10.44 s, Re of modes 4..6 and -4..-6 (headings 180, 140, 90).
+  const double fixed_origin[3][3] = {{3.172840e-05, -5.141137e+02, -2.624406e-04},
+                                     {-6.393237e+01, -7.975267e+02, 1.810120e+03},
+                                     {-1.929267e+02, -3.332145e+02, 6.034231e+02}};
+  const double moving_origin[3][3] = {{3.039874e-05, -5.084865e+02, -2.644546e-04},
+                                      {-6.931240e+01, -7.934136e+02, 1.812825e+03},
+                                      {-1.568327e+02, -3.314848e+02, 6.021625e+02}};
+  const double omega = result_->omega;
+  const double scale = std::abs(fixed_origin[2][0] - moving_origin[2][0]);
+  for (int h = 0; h < 3; ++h) {
+    const Eigen::Matrix<std::complex<double>, 6, 1> xi = motions_->col(h);
+    const Eigen::Vector3cd F = -omega * omega * (mass_.cast<std::complex<double>>() * xi).head<3>();
+    const Eigen::Vector3cd t = xi.head<3>(), Fc = F.conjugate();
+    const Eigen::Vector3cd arm(t.y() * Fc.z() - t.z() * Fc.y(), t.z() * Fc.x() - t.x() * Fc.z(),
+                               t.x() * Fc.y() - t.y() * Fc.x());
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(0.5 * arm[i].real() / kG, fixed_origin[h][i] - moving_origin[h][i], kRouteTolerance * scale)
+          << "heading " << kHeadings[static_cast<std::size_t>(h)] << " mode " << i + 4;
+    }
+  }
+}
+
 TEST_F(FpsoDriftAtTheHeadSeasPeak, FreeHullObeysTheOpticalTheoremAndTheFarFieldIsAnOutgoingFlux) {
   // A free body absorbs no energy: Re H(beta) = (w K / 4 pi g) int |H|^2 (docs/theory.md), so
   // the far-field force is -(rho K^2 / 8 pi) int |H|^2 (e_theta - e_beta) dtheta: in head seas

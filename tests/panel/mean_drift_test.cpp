@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "meshes/gdf_io.hpp"
+#include "meshes/generators.hpp"
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mesh_operations.hpp"
 #include "panel/frequency_solver.hpp"
@@ -136,24 +137,79 @@ TEST_F(HemisphereDrift, FarFieldSurgeDriftMatchesWamitMomentumMethod) {
   }
 }
 
-TEST_F(HemisphereDrift, NearFieldSurgeMatchesWamitMomentumAndHeaveMatchesWamitPressure) {
+TEST_F(HemisphereDrift, NearFieldSurgeMatchesWamitMomentum) {
   // Surge against WAMIT's .8 (momentum: on this smooth body the converged reference, which our
   // far field matches within 0.1%); WAMIT's own .9 on this 400-panel mesh lies 17% (omega 2) and
   // 8% (omega 2.5) above its .8, ours 5.4% and 2.3% (the surface gradient's O(h^2) error on the
-  // 400 panels). Heave (no far-field counterpart) against .9: measured within 3.2%.
+  // 400 panels).
   constexpr double kSurgeTolerance = 0.06;
-  constexpr double kHeaveTolerance = 0.04;
   const auto momentum = read_drift(kCase + "sphere.8");
-  const auto pressure = read_drift(kCase + "sphere.9");
-  for (double omega : {1.0, 2.0, 2.5, 3.0}) {
+  for (double omega : {2.0, 2.5, 3.0}) {
     const FrequencyResult r = solve_frequency(*surface_, omega, {0.0}, options_);
     const MeanDrift d = compute_mean_drift(*surface_, r, {0.0}, motions(r, {0.0}), mass_, options_);
-    if (omega >= 2.0) {
-      const double surge = lookup(momentum, omega, 1) * kG;
-      EXPECT_NEAR(d.near_field(0, 0), surge, kSurgeTolerance * std::abs(surge)) << "omega " << omega;
-    }
-    const double heave = lookup(pressure, omega, 3) * kG;
-    EXPECT_NEAR(d.near_field(2, 0), heave, kHeaveTolerance * std::abs(heave)) << "omega " << omega;
+    const double surge = lookup(momentum, omega, 1) * kG;
+    EXPECT_NEAR(d.near_field(0, 0), surge, kSurgeTolerance * std::abs(surge)) << "omega " << omega;
+  }
+}
+
+TEST_F(HemisphereDrift, PitchMomentAboutTheCentreVanishesAsOnEverySphere) {
+  // Every pressure on a sphere acts through its centre, and turning the sphere about its centre
+  // changes nothing: the mean pitch moment of the free hemisphere about its centre is exactly 0.
+  // What is left is the discretisation: with the waterline normal extrapolated to the waterline
+  // (panel/mean_drift.cpp) we find 0.4% and 0.3% of R |F_x| at omega 3 and 4 on these 400
+  // panels (0.00099 and 0.0020, F / rho g A^2 R), falling as h^2. With the panels' own normals
+  // it was 24% and 21%; WAMIT's .9 on the same mesh has 24% and 27% (0.049 and 0.10): the same
+  // artefact, a waterline force tilted with the top row of panels.
+  constexpr double kPitchTolerance = 0.01;
+  const auto pressure = read_drift(kCase + "sphere.9");
+  for (double omega : {3.0, 4.0}) {
+    const FrequencyResult r = solve_frequency(*surface_, omega, {0.0}, options_);
+    const MeanDrift d = compute_mean_drift(*surface_, r, {0.0}, motions(r, {0.0}), mass_, options_);
+    const double radius = 1.0;
+    EXPECT_LT(std::abs(d.near_field(4, 0)), kPitchTolerance * radius * std::abs(d.near_field(0, 0)))
+        << "omega " << omega;
+    EXPECT_GT(std::abs(lookup(pressure, omega, 5)), 0.2 * radius * std::abs(lookup(pressure, omega, 1)))
+        << "WAMIT's artefact, omega " << omega;
+  }
+}
+
+TEST_F(HemisphereDrift, NearFieldHeaveIsConvergedOnTheWamitMesh) {
+  // The heave drift has no far-field counterpart; its check is refinement. WAMIT's 400-panel mesh
+  // against a 1600-panel hemisphere: we find 0.16%, 2.8% and 2.9% at omega 2, 3, 4 (0.4825,
+  // 0.6385, -0.4343 on 400 panels; 3600 panels: 0.4816, 0.6174, -0.4199). With the panels' own
+  // normals at the waterline the same meshes gave 0.4948, 0.8633, -0.2037 and 0.4876, 0.7279,
+  // -0.3154 (first-order drift: a vertical waterline force from the top row's tilt), and WAMIT's
+  // .9 on the 400 panels is 0.4952, 0.8918, -0.2297: its agreement with our former 400-panel
+  // values (0.07% at omega 2, 3.2% at omega 3) was that shared artefact.
+  constexpr double kRefinementTolerance = 0.04;
+  meshes::HemisphereOptions fine;
+  fine.panels = 1600;
+  fine.half = true;
+  const meshes::Mesh fine_mesh = meshes::generate_hemisphere(fine);
+  const BoundarySurface fine_surface = build_boundary_surface(fine_mesh, options_);
+  meshes::HydrostaticsOptions hs;
+  hs.rho = 1.0;
+  hs.g = kG;
+  const meshes::Hydrostatics fine_statics = meshes::compute_hydrostatics(fine_mesh, hs);
+  const Matrix6d fine_mass = rao::rigid_body_mass_matrix(fine_statics.mass, Eigen::Vector3d::Zero(),
+                                                         0.4 * Eigen::Matrix3d::Identity());
+  for (double omega : {2.0, 3.0, 4.0}) {
+    const FrequencyResult r = solve_frequency(*surface_, omega, {0.0}, options_);
+    const double coarse = compute_mean_drift(*surface_, r, {0.0}, motions(r, {0.0}), mass_, options_).near_field(2, 0);
+    const FrequencyResult rf = solve_frequency(fine_surface, omega, {0.0}, options_);
+    rao::HydroDatabase db;
+    db.rho = 1.0;
+    db.g = kG;
+    db.omega = {omega};
+    db.heading_deg = {0.0};
+    db.added_mass = {Eigen::MatrixXd(rf.added_mass)};
+    db.damping = {Eigen::MatrixXd(rf.damping)};
+    db.excitation = {rf.excitation};
+    db.restoring = Eigen::MatrixXd(fine_statics.restoring);
+    db.mass = Eigen::MatrixXd(fine_mass);
+    const double refined = compute_mean_drift(fine_surface, rf, {0.0}, rao::solve_rao(db, 0, rao::MotionModel{}),
+                                              fine_mass, options_).near_field(2, 0);
+    EXPECT_NEAR(coarse, refined, kRefinementTolerance * std::abs(refined)) << "omega " << omega;
   }
 }
 

@@ -61,6 +61,26 @@ TEST(SuctionForce, AbeamSwayDecaysAsTheInverseFourthPowerOfTheOffset) {
   EXPECT_GT(near / far, 4.0) << "decays faster than 1/eta^2 already at a ship length";
 }
 
+TEST(SuctionForce, YawMomentFarOffDecaysAsTheFifthPowerOfTheOffsetAtAFixedBearing) {
+  // Far off, expand K(u) = eta / (u^2 + eta^2)^{3/2} in the moment integral about u = -stagger
+  // in powers of (x - s) (x1 = stagger + s). With both hulls fore-aft symmetric and closed,
+  // int S1' = 0, int (S2 + x S2') = 0 and int x S2 = 0 remove the terms up to second order (and
+  // the fourth); the third leaves N_z -> (rho U^2 / 2 pi) V1 I2 K'''(stagger) with
+  // I2 = int x^2 S2 dx and K'''(u) = eta^-5 f'''(u / eta), f'''(v) = 15 v (3 - 4 v^2) (1 + v^2)^{-9/2}
+  // (f = (1 + v^2)^{-3/2}): at a fixed bearing stagger / eta the yaw moment falls as eta^-5. The
+  // next term is O((L / eta)^2) smaller, as in the sway law above: 0.2 % at 20 L, 0.05 % at 40 L.
+  const SuctionModel model(aurora, esso_osaka, rho, deep);
+  const double u = 0.8, p = esso_osaka.waterline_exponent, q = esso_osaka.section_exponent;
+  // S2 = B T q / (q + 1) [1 - |2x / L|^p]: int x^2 S2 dx = B T q / (q + 1) L^3 p / (12 (p + 3)).
+  const double second_moment = esso_osaka.beam * esso_osaka.draft * q / (q + 1.0) * std::pow(esso_osaka.length, 3) * p / (12.0 * (p + 3.0));
+  const auto f3 = [](double v) { return 15.0 * v * (3.0 - 4.0 * v * v) * std::pow(1.0 + v * v, -4.5); };
+  for (double eta : {20.0 * esso_osaka.length, 40.0 * esso_osaka.length})
+    for (double bearing : {-0.5, 0.3}) {
+      const double law = rho * u * u / (2.0 * pi) * aurora.volume() * second_moment * std::pow(eta, -5) * f3(bearing);
+      EXPECT_NEAR(model.at(bearing * eta, eta, u).yaw, law, 0.005 * std::abs(law)) << eta << " " << bearing;
+    }
+}
+
 TEST(SuctionForce, BottomImagesAmplifyTheForceAndVanishInDeepWater) {
   const SuctionModel deep_model(aurora, esso_osaka, rho, deep);
   const SuctionModel tank(aurora, esso_osaka, rho, 0.82), shallow(aurora, esso_osaka, rho, 0.2);
