@@ -155,8 +155,10 @@ struct Evaluated {
   BaseModel as_base;
 };
 
+// `surrogates`: the measurements of the null experiments (surrogate_measurement), drawn beforehand
+// in the candidates' order so that the outcome does not depend on which candidate runs first.
 Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseModel& base, const DiagnosisOptions& options,
-                             int candidates_in_pass, std::mt19937_64& random) {
+                             int candidates_in_pass, const std::vector<std::vector<Eigen::MatrixXd>>& surrogates) {
   const int n = model.runs();
   const std::vector<int> everything = all_runs(n);
   std::vector<Effect> start = base.all;
@@ -200,14 +202,10 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
   fit.held_out_error = mean(out.as_base.held_out);
   out.as_base.held_out_modes = fit.error_after;
 
-  // The null experiments: the same fit on surrogates where the base model is the truth. The
-  // surrogates are drawn in order from `random`, then fitted one task each.
-  std::vector<ForwardModel> null_models;
-  for (int s = 0; s < options.null_experiments; ++s)
-    null_models.push_back(model.with_measured(surrogate_measurement(model, base.all, random)));
-  std::vector<double> null_gains(null_models.size(), 0.0);
-  parallel_for(static_cast<int>(null_models.size()), [&](int s) {
-    const ForwardModel& null_model = null_models[static_cast<std::size_t>(s)];
+  // The null experiments: the same fit on surrogates where the base model is the truth, one task each.
+  std::vector<double> null_gains(surrogates.size(), 0.0);
+  parallel_for(static_cast<int>(surrogates.size()), [&](int s) {
+    const ForwardModel null_model = model.with_measured(surrogates[static_cast<std::size_t>(s)]);
     double before = 0.0, after = 0.0;
     const EffectsFit null_fit = fit_effects(null_model, everything, start, true, FitOutput::ParametersOnly);
     for (int r = 0; r < n; ++r) {
@@ -298,11 +296,21 @@ Diagnosis diagnose(const Experiment& experiment, const ShipModel& ship, const Di
       const bool in_base = std::any_of(base.all.begin(), base.all.end(), [&](const Effect& e) { return e.cause == c; });
       if (!in_base) tried.push_back(c);
     }
-    for (Cause c : tried) {
-      if (progress) progress(done, total, "pass " + std::to_string(pass + 1) + ": " + to_string(c));
-      evaluated.push_back(evaluate_candidate(model, c, base, options, static_cast<int>(tried.size()), random));
-      ++done;
-    }
+    // The candidates are independent: their surrogates drawn in order from `random` first, then one
+    // task each (the folds and null fits inside a candidate run in the same thread).
+    std::vector<std::vector<std::vector<Eigen::MatrixXd>>> surrogates(tried.size());
+    for (auto& s : surrogates)
+      for (int k = 0; k < options.null_experiments; ++k) s.push_back(surrogate_measurement(model, base.all, random));
+    evaluated.resize(tried.size());
+    parallel_for(static_cast<int>(tried.size()), [&](int i) {
+      const auto c = static_cast<std::size_t>(i);
+      evaluated[c] = evaluate_candidate(model, tried[c], base, options, static_cast<int>(tried.size()), surrogates[c]);
+#pragma omp critical(hydrobem_diagnosis_progress)
+      {
+        ++done;
+        if (progress) progress(done, total, "pass " + std::to_string(pass + 1) + ": " + to_string(tried[c]));
+      }
+    });
     std::stable_sort(evaluated.begin(), evaluated.end(),
                      [](const Evaluated& a, const Evaluated& b) { return a.fit.held_out_error < b.fit.held_out_error; });
     const Evaluated* best = nullptr;

@@ -81,7 +81,8 @@ struct Diagnosis {
   std::vector<std::string> warnings;
 };
 
-// Progress: (step done, steps in all, what) for a terminal; never prints.
+// Progress: (steps done, steps in all, the candidate just evaluated) for a terminal; never prints.
+// Called from the thread that finished the step, one call at a time.
 using DiagnosisProgress = std::function<void(int done, int total, const std::string& what)>;
 
 Diagnosis diagnose(const Experiment& experiment, const ShipModel& ship, const DiagnosisOptions& options = {},
