@@ -7,9 +7,9 @@
 
 #include <Eigen/Dense>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "experiments/replay_workflow.hpp"
-#include "timedomain/dispersion.hpp"
 #include "wake/passing_track.hpp"
 #include "wake/suction_force.hpp"
 
@@ -167,7 +167,7 @@ std::optional<Eigen::MatrixXd> suction_force_series(const Experiment& experiment
 
 double kelvin_heading_deg(double omega, double speed, double g, double depth, double direction_deg, int side) {
   // cos theta = c(w) / U, c = w / k(w) the phase speed (cause.hpp; deep water g / (U w)).
-  const double k = timedomain::wave_number(omega, g, depth);
+  const double k = core::wave_number(omega, depth, g);
   const double ratio = k > 0.0 ? omega / (k * speed) : 1.0;
   const double theta = ratio >= 1.0 ? 0.0 : std::acos(ratio);
   return direction_deg + side * theta / kDeg;
@@ -246,7 +246,7 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
       const double w = bin_frequency(k, grid->length, grid->step);
       if (w > h.excitation->omega_max()) break;
       grid->omega.push_back(w);
-      grid->wavenumber.push_back(timedomain::wave_number(w, g_, depth_));
+      grid->wavenumber.push_back(core::wave_number(w, depth_, g_));
       const Matrix6cd z = k == 0 ? Matrix6cd::Identity() : ship.impedance(w, options.replay.radiation);
       grid->impedance.push_back(z);
       grid->inverse.push_back(z.inverse());

@@ -5,9 +5,9 @@
 #include <numbers>
 #include <numeric>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "experiments/spectral.hpp"
-#include "timedomain/dispersion.hpp"
 
 namespace hydrobem::experiments {
 namespace {
@@ -26,7 +26,7 @@ void check_record(const RaoRecord& r, Eigen::Index minimum) {
 std::complex<double> gauge_to_origin(const RaoRecord& r, double omega, double g, double depth) {
   const double beta = r.heading_deg * kPi / 180.0;
   const double d = r.gauge.x * std::cos(beta) + r.gauge.y * std::sin(beta);
-  return std::polar(1.0, -timedomain::wave_number(omega, g, depth) * d);
+  return std::polar(1.0, -core::wave_number(omega, depth, g) * d);
 }
 
 // The standard normal quantile z with P(|Z| < z) = confidence (bisection on erf).

@@ -5,9 +5,9 @@
 
 #include <Eigen/Dense>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "experiments/spectral.hpp"
-#include "timedomain/dispersion.hpp"
 
 namespace hydrobem::experiments {
 namespace {
@@ -33,7 +33,7 @@ Eigen::VectorXd elevation_at_origin(const GaugeRecord& gauge, double heading_deg
   ComplexVector bins = real_fft(gauge.elevation.array() - gauge.elevation.mean(), length);
   const double distance = gauge_distance(gauge, heading_deg);
   for (Eigen::Index k = 1; k < static_cast<Eigen::Index>(bins.size()); ++k)
-    bins[static_cast<std::size_t>(k)] *= std::polar(1.0, timedomain::wave_number(bin_frequency(k, length, gauge.step), g, depth) * distance);
+    bins[static_cast<std::size_t>(k)] *= std::polar(1.0, core::wave_number(bin_frequency(k, length, gauge.step), depth, g) * distance);
   return inverse_real_fft(bins, length).head(n);
 }
 
@@ -103,7 +103,7 @@ ReplayResult replay_frequency_domain(const ShipModel& ship, const GaugeRecord& g
     const double w = bin_frequency(k, length, gauge.step);
     omega[static_cast<std::size_t>(k)] = w;
     if (w > h.excitation->omega_max()) continue;
-    const double wavenumber = timedomain::wave_number(w, h.table.g, h.table.depth);
+    const double wavenumber = core::wave_number(w, h.table.depth, h.table.g);
     force[static_cast<std::size_t>(k)] = h.excitation->at(w, heading_deg) * std::polar(1.0, wavenumber * distance) * eta[static_cast<std::size_t>(k)];
     impedance[static_cast<std::size_t>(k)] = ship.impedance(w, options.radiation);
   }

@@ -5,7 +5,7 @@
 // beta (DESIGN.md: propagation direction, CCW from +x). A component of frequency w seen at the
 // gauge with complex amplitude eta_g is, at the origin, eta_0 = eta_g e^{+i k (x_g cos beta +
 // y_g sin beta)} with k from the dispersion relation of the table's depth
-// (timedomain/dispersion.hpp; timedomain/wave_excitation.hpp uses the same shift).
+// (core/dispersion.hpp; timedomain/wave_excitation.hpp uses the same shift).
 //
 // Two replays of one model:
 // - time domain: the Cummins stepper (timedomain/cummins_stepper.hpp) driven by the excitation

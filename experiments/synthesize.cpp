@@ -27,10 +27,10 @@
 #include <random>
 
 #include "core/atomic_file.hpp"
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "rao/wamit_writer.hpp"
 #include "timedomain/cummins_stepper.hpp"
-#include "timedomain/dispersion.hpp"
 #include "wake/hull_form.hpp"
 #include "wake/kelvin_wake.hpp"
 #include "wake/passing_track.hpp"
@@ -197,7 +197,7 @@ std::vector<timedomain::WaveComponent> wake_components(const SynthesisSpec& spec
   // Waves faster than the table's last frequency are left out (their direction would be too
   // steep to use, and the record would alias them): the pattern stops at that frequency's angle.
   const double omega_max = excitation_of(spec).omega_max();
-  require(omega_max / timedomain::wave_number(omega_max, g, spec.depth) < ship.speed, "passing_ship.speed_m_s",
+  require(omega_max / core::wave_number(omega_max, spec.depth, g) < ship.speed, "passing_ship.speed_m_s",
           "at " + number(ship.speed) + " m/s every wave of the wake is faster than the table's last frequency " + number(omega_max) + " rad/s");
   options.max_angle_deg = std::min(options.max_angle_deg, wake::steady_wave_angle(omega_max, ship.speed, g, spec.depth) / kDegree);
   options.taper_deg = std::min(options.taper_deg, 0.5 * options.max_angle_deg);
@@ -232,7 +232,7 @@ std::vector<timedomain::WaveComponent> true_components(const SynthesisSpec& spec
     if (kelvin) {
       // cause.hpp: cos theta = c(w) / U, beta = gamma + s theta, theta = 0 when c >= U.
       const double speed = kelvin->parameter("speed_m_s");
-      const double celerity = c.omega / timedomain::wave_number(c.omega, table.g, spec.depth);
+      const double celerity = c.omega / core::wave_number(c.omega, spec.depth, table.g);
       const double theta = celerity < speed ? std::acos(celerity / speed) : 0.0;
       const int side = track_of(*spec.passing_ship).side_of(0.0, 0.0);
       c.heading_deg = spec.passing_ship->direction_deg + side * theta / kDegree + offset;
@@ -253,7 +253,7 @@ Eigen::VectorXd gauge_elevation(const std::vector<timedomain::WaveComponent>& co
   Eigen::VectorXd eta = Eigen::VectorXd::Zero(samples);
   for (const timedomain::WaveComponent& c : components) {
     const double b = c.heading_deg * kDegree;
-    const double phase = c.phase + c.omega * time_shift - timedomain::wave_number(c.omega, g, depth) * (x * std::cos(b) + y * std::sin(b));
+    const double phase = c.phase + c.omega * time_shift - core::wave_number(c.omega, depth, g) * (x * std::cos(b) + y * std::sin(b));
     for (Eigen::Index k = 0; k < samples; ++k) eta[k] += c.amplitude * std::cos(c.omega * step * static_cast<double>(k) + phase);
   }
   return eta;

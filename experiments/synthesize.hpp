@@ -30,7 +30,7 @@
 // start); per repeat the speed and track offset get their seeded jitter. Every component must lie
 // in the table's frequency and heading range (interpolated, never extrapolated): otherwise an
 // InputError names the field and the range. Each gauge record is the analytic elevation of the
-// same components at the gauge (k from timedomain/dispersion.hpp at the depth).
+// same components at the gauge (k from core/dispersion.hpp at the depth).
 // The suction (passing_ship_suction): wake/suction_force.hpp of the passing hull on the moored
 // hull (ship_length/beam/draft, the block coefficient of ship.mass), about the ship's origin taken
 // as its midship, for a track along x, summed into the stepper's force.

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "green/deep_water.hpp"
 #include "green/finite_depth_bessel.hpp"
@@ -38,28 +39,9 @@ double sinh_ratio(double k, double z, double h) {
 
 }  // namespace
 
-double propagating_wave_number_from_K(double K, double depth) {
-  HYDROBEM_VERIFY(K > 0.0 && depth > 0.0, "K = " << K << ", depth = " << depth);
-  if (std::isinf(depth)) return K;
-  const double kappa = K * depth;
-  // x tanh x = κ: Newton from Eckart's (1952) guess x = κ/√tanh κ, from above on a convex f.
-  double x = kappa / std::sqrt(std::tanh(kappa));
-  for (int i = 0; i < 60; ++i) {
-    const double t = std::tanh(x);
-    const double step = (x * t - kappa) / (t + x * (1.0 - t * t));
-    x -= step;
-    if (std::abs(step) <= 1e-16 * x) break;
-  }
-  return x / depth;
-}
-
-double propagating_wave_number(double omega, double depth, double g) {
-  HYDROBEM_VERIFY(omega > 0.0 && g > 0.0, "omega = " << omega << ", g = " << g);
-  return propagating_wave_number_from_K(omega * omega / g, depth);
-}
-
 FiniteDepthGreen::FiniteDepthGreen(double K, double depth)
-    : K_(K), depth_(depth), k0_(propagating_wave_number_from_K(K, depth)) {
+    : K_(K), depth_(depth), k0_(core::wave_number_from_deep(K, depth)) {
+  HYDROBEM_VERIFY(K > 0.0, "K = " << K);
   HYDROBEM_VERIFY(std::isfinite(depth), "finite depth needed, got " << depth);
   const double h = depth, k0h = k0_ * h;
   // C0 = (k0² − K²)/((k0² − K²)h + K) with k0² − K² = k0² sech²(k0 h).

@@ -1,7 +1,7 @@
 #pragma once
 // The finite-depth free-surface Green function (conventions in green/wave_green.hpp), water of
-// depth h, bottom z = −h, K = ω²/g, k0 the propagating wave number (K = k0 tanh k0h), k_n > 0
-// the evanescent ones (k_n tan k_n h = −K, (n − ½)π < k_n h < nπ):
+// depth h, bottom z = −h, K = ω²/g, k0 the propagating wave number (K = k0 tanh k0h, solved by
+// core/dispersion.hpp), k_n > 0 the evanescent ones (k_n tan k_n h = −K, (n − ½)π < k_n h < nπ):
 //
 //   G = 1/r + 1/r' + G_wave   (the same Rankine split as deep water; the bottom images are in
 //                              G_wave, which is smooth in the fluid except at the free surface
@@ -44,13 +44,6 @@
 #include "green/wave_green.hpp"
 
 namespace hydrobem::green {
-
-// k0 with ω² = g k0 tanh(k0 h), solved to machine precision (Newton from a guess within 1%);
-// depth = +∞ gives ω²/g. omega > 0, depth > 0, g > 0.
-double propagating_wave_number(double omega, double depth, double g = 9.80665);
-
-// The same from K = ω²/g: the root k0 of k0 tanh(k0 h) = K.
-double propagating_wave_number_from_K(double K, double depth);
 
 namespace detail {
 class FiniteDepthRemainder;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 
 namespace hydrobem::panel {
@@ -10,32 +11,15 @@ constexpr std::complex<double> kI(0.0, 1.0);
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 }  // namespace
 
-double wavenumber_from_omega(double omega, double depth, double g) {
-  HYDROBEM_VERIFY(omega > 0.0 && g > 0.0 && depth > 0.0,
-                  "omega " << omega << ", depth " << depth << ", g " << g);
-  const double k_deep = omega * omega / g;
-  if (!std::isfinite(depth) || k_deep * depth > 40.0) return k_deep;  // tanh(kh) = 1 to 1e-34
-  // Newton on f(k) = k tanh(kh) - K from the shallow-water guess k = w / sqrt(gh), which lies
-  // above the root's convex side so the iteration converges monotonically.
-  double k = std::max(k_deep, omega / std::sqrt(g * depth));
-  for (int it = 0; it < 100; ++it) {
-    const double t = std::tanh(k * depth);
-    const double f = k * t - k_deep;
-    const double df = t + k * depth * (1.0 - t * t);
-    const double step = f / df;
-    k -= step;
-    if (std::abs(step) <= 1e-15 * k) break;
-  }
-  return k;
-}
-
 IncidentWave IncidentWave::make(double omega, double heading_deg, double depth, double g) {
   IncidentWave w;
   w.omega = omega;
   w.heading_deg = heading_deg;
   w.depth = depth;
   w.g = g;
-  w.wavenumber = wavenumber_from_omega(omega, depth, g);
+  // The incident potential divides by omega: a wave of zero frequency has none.
+  HYDROBEM_VERIFY(omega > 0.0, "incident wave of omega " << omega << ": must be > 0");
+  w.wavenumber = core::wave_number(omega, depth, g);
   return w;
 }
 

@@ -28,7 +28,4 @@ struct IncidentWave {
   std::complex<double> elevation(double x, double y) const;  // eta per unit amplitude
 };
 
-// Solves the finite-depth dispersion relation w^2 = g k tanh(k h) for k > 0 (deep: w^2 / g).
-double wavenumber_from_omega(double omega, double depth, double g);
-
 }  // namespace hydrobem::panel

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "rao/wamit_scaling.hpp"
 #include "rao/wamit_text.hpp"
@@ -38,23 +39,6 @@ std::string utc_now() {
   char text[40];
   std::strftime(text, sizeof text, "%d-%b-%Y  --  %H:%M:%S", &utc);
   return text;
-}
-
-// Wavenumber k (rad/m) of the linear dispersion relation omega^2 = g k tanh(k h) (Newman 1977,
-// Marine Hydrodynamics, sec. 6.2), k = omega^2 / g in deep water (h infinite); Newton's method.
-double wavenumber(double omega, double g, double depth) {
-  const double deep = omega * omega / g;
-  if (!std::isfinite(depth)) return deep;
-  double k = std::max(deep, omega / std::sqrt(g * depth));
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    const double t = std::tanh(k * depth);
-    const double residual = g * k * t - omega * omega;
-    const double slope = g * t + g * k * depth * (1.0 - t * t);
-    const double step = residual / slope;
-    k -= step;
-    if (std::abs(step) <= 1e-15 * k) break;
-  }
-  return k;
 }
 
 // A heading as WAMIT prints it (whole degrees as integers), in `width` characters.
@@ -231,7 +215,7 @@ class OutWriter {
 
   void period(std::size_t k) {
     const double omega = db_.omega[k];
-    const double kl = wavenumber(omega, db_.g, db_.depth) * db_.length_scale;
+    const double kl = core::wave_number(omega, db_.depth, db_.g) * db_.length_scale;
     out_ << kStars << "\n Wave period (sec) = " << e_format(wamit_text::wave_period(omega), 13, 7)
          << "        Wavenumber (kL) = " << e_format(kl, 13, 7) << '\n'
          << kRule << "\n\n"

@@ -8,8 +8,8 @@
 #include <memory>
 #include <numbers>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
-#include "timedomain/dispersion.hpp"
 #include "timedomain/table_interpolation.hpp"
 
 namespace hydrobem::timedomain {
@@ -164,7 +164,7 @@ ForceSeries record_drift(const WaveRecord& record, const MeanDriftTable& table, 
   std::vector<Vector6d> drift(static_cast<std::size_t>(bins), Vector6d::Zero());
   for (Eigen::Index k = 1; k + 1 < bins; ++k) {
     const double w = 2.0 * std::numbers::pi * static_cast<double>(k) / (static_cast<double>(padded) * record.step);
-    const double wavenumber = wave_number(w, table.g(), table.depth());
+    const double wavenumber = core::wave_number(w, table.depth(), table.g());
     amplitude[static_cast<std::size_t>(k)] =
         scale * std::complex<double>(spectrum[k][0], spectrum[k][1]) * std::polar(1.0, wavenumber * distance);
     drift[static_cast<std::size_t>(k)] = table.at(w, record.heading_deg);

@@ -10,8 +10,8 @@
 #include <random>
 #include <sstream>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
-#include "timedomain/dispersion.hpp"
 #include "timedomain/table_interpolation.hpp"
 
 namespace hydrobem::timedomain {
@@ -156,7 +156,7 @@ ForceSeries record_excitation(const WaveRecord& record, const ExcitationTable& t
       energy_above += std::norm(y);
       continue;
     }
-    const double wavenumber = wave_number(w, table.g(), table.depth());
+    const double wavenumber = core::wave_number(w, table.depth(), table.g());
     transfer[static_cast<std::size_t>(k)] = table.at(w, record.heading_deg) * std::polar(1.0, wavenumber * distance);
   }
   if (energy > 0.0 && energy_above > kHighFrequencyEnergy * energy) {

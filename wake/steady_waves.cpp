@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 
 namespace hydrobem::wake {
@@ -55,28 +56,9 @@ double steady_wave_number(double theta, double speed, double g, double depth) {
   return root_of_tanh_line(mu) / depth;
 }
 
-double wave_number(double omega, double g, double depth) {
-  require_positive(g, "g");
-  require_positive(depth, "depth");
-  if (omega < 0.0 || std::isnan(omega)) throw InputError("", 0, "omega", "must not be negative");
-  if (omega == 0.0) return 0.0;
-  const double deep = omega * omega / g;
-  if (std::isinf(depth)) return deep;
-  // omega^2 h / g = x tanh x: Newton on f(x) = x tanh x - a from x = max(a, sqrt(a)) (above the root).
-  const double a = deep * depth;
-  double x = std::max(a, std::sqrt(a));
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const double t = std::tanh(x);
-    const double step = (x * t - a) / (t + x * (1.0 - t * t));
-    x -= step;
-    if (std::abs(step) <= 1e-15 * x) break;
-  }
-  return x / depth;
-}
-
 double steady_wave_angle(double omega, double speed, double g, double depth) {
   require_positive(speed, "speed");
-  const double k = wave_number(omega, g, depth);
+  const double k = core::wave_number(omega, depth, g);
   const double c = omega / (k * speed);
   if (!(c <= 1.0 + 1e-12)) {
     std::ostringstream message;

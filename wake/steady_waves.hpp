@@ -23,12 +23,10 @@ double depth_froude_number(double speed, double g, double depth);
 // g or depth is not positive, or F_h cos(theta) >= 1 (no steady wave: supercritical).
 double steady_wave_number(double theta, double speed, double g, double depth);
 
-// k of omega^2 = g k tanh(k h) (rad/m); omega = 0 gives 0. Throws InputError for omega < 0.
-double wave_number(double omega, double g, double depth);
-
 // The direction |theta| (rad) of the steady wave whose earth-frame frequency is omega:
-// cos(theta) = omega / (k(omega) U) (deep water g / (U omega)). Throws InputError when omega is
-// below the slowest steady wave's frequency k(0) U (g / U in deep water).
+// cos(theta) = omega / (k(omega) U) (deep water g / (U omega)), k(omega) from core/dispersion.hpp.
+// Throws InputError when omega is below the slowest steady wave's frequency k(0) U (g / U in deep
+// water).
 double steady_wave_angle(double omega, double speed, double g, double depth);
 
 // Group-to-phase velocity ratio n = (1 + 2 k h / sinh(2 k h)) / 2 (1/2 in deep water).

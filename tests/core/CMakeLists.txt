@@ -1,3 +1,3 @@
 hydrobem_add_test(core_tests
-  SOURCES error_test.cpp text_reader_test.cpp atomic_file_test.cpp toml_reader_test.cpp
+  SOURCES error_test.cpp text_reader_test.cpp atomic_file_test.cpp toml_reader_test.cpp dispersion_test.cpp
   DEPS hydrobem::core)

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "experiments/records_rao.hpp"
-#include "timedomain/dispersion.hpp"
 
 namespace hydrobem::experiments {
 namespace {
@@ -46,7 +46,7 @@ RaoRecord repeat(std::mt19937& random, double motion_noise, bool on_bins = false
     if (on_bins) w = bin * std::round(w / bin);
     const double phase = 2.0 * kPi * unit(random);
     const double a = 0.1 * std::sqrt(std::pow(wp / w, 5) * std::exp(-1.25 * std::pow(wp / w, 4)));
-    const double k = timedomain::wave_number(w, kG, kDeep);
+    const double k = core::wave_number(w, kDeep, kG);
     // eta_g = Re{a e^{i(wt + phase - k d)}} (the origin's wave arrives k d later) and
     // x = Re{H a e^{i(wt + phase)}}, advanced sample by sample by the rotation e^{i w dt}.
     std::complex<double> eta = std::polar(a, phase - k * d), x = oscillator(w) * std::polar(a, phase);

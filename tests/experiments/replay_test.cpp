@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/dispersion.hpp"
 #include "experiments/misfit.hpp"
 #include "experiments/replay.hpp"
 #include "tests/experiments/fpso_model.hpp"
-#include "timedomain/dispersion.hpp"
 
 namespace hydrobem::experiments {
 namespace {
@@ -75,7 +75,7 @@ TEST(Replay, ElevationShiftedToTheOriginMatchesTheDispersionRelation) {
   gauge.elevation.resize(n);
   for (Eigen::Index k = 0; k < n; ++k) gauge.elevation[k] = std::cos(w * 0.5 * static_cast<double>(k));
   const double heading = 140.0, beta = heading * kPi / 180.0;
-  const double kd = timedomain::wave_number(w, 9.81, std::numeric_limits<double>::infinity()) * (30.0 * std::cos(beta) - 80.0 * std::sin(beta));
+  const double kd = core::wave_number(w, std::numeric_limits<double>::infinity(), 9.81) * (30.0 * std::cos(beta) - 80.0 * std::sin(beta));
   const Eigen::VectorXd origin = elevation_at_origin(gauge, heading, 9.81, std::numeric_limits<double>::infinity());
   // Away from the record's ends (the zero padding smears them), eta_0 = cos(w t + k d).
   for (Eigen::Index k = 300; k < 700; k += 37)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/dispersion.hpp"
 #include "green/finite_depth.hpp"
 #include "green/finite_depth_bessel.hpp"
 #include "green/finite_depth_tables.hpp"
@@ -107,7 +108,7 @@ TEST(FiniteDepthRemainder, TablesReproduceTheirQuadratureBetweenTheNodes) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (const double Kh : {0.05, 1.0, 5.0, 15.0}) {
-    const double K = Kh / h, k0 = propagating_wave_number_from_K(K, h);
+    const double K = Kh / h, k0 = core::wave_number_from_deep(K, h);
     const detail::FiniteDepthRemainder remainder(K, h, k0);
     double largest = 0.0, worst = 0.0;
     for (int i = 0; i < 200; ++i) {

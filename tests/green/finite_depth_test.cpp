@@ -1,7 +1,8 @@
-// The finite-depth Green function: the dispersion relation, agreement of the fast and of the
-// accurate evaluation with the long-double integral reference over kh from 0.05 to 50, the
-// switches between methods, reciprocity, the outgoing far field and the approach to deep water
-// as the depth grows. (The fast evaluation on thousands of points: finite_depth_fast_test.cpp.)
+// The finite-depth Green function: agreement of the fast and of the accurate evaluation with the
+// long-double integral reference over kh from 0.05 to 50, the switches between methods,
+// reciprocity, the outgoing far field and the approach to deep water as the depth grows. (The fast
+// evaluation on thousands of points: finite_depth_fast_test.cpp; the dispersion relation:
+// tests/core/dispersion_test.cpp.)
 #include "green/finite_depth.hpp"
 
 #include <cmath>
@@ -25,15 +26,6 @@ double terms_error(const FiniteDepthWaveTerms& a, const reference::FiniteDepthTe
   const double scale = std::max({std::abs(c(b.G)), h * std::abs(c(b.dG_dR)), h * std::abs(c(b.dG_dz))});
   return std::max({std::abs(a.G - c(b.G)), h * std::abs(a.dG_dR - c(b.dG_dR)), h * std::abs(a.dG_dz - c(b.dG_dz))}) /
          scale;
-}
-
-TEST(FiniteDepthGreen, SolvesTheDispersionRelationToMachinePrecision) {
-  for (const double h : {0.82, 10.0, 200.0})
-    for (const double omega : {0.05, 0.3, 1.0, 3.0, 10.0}) {
-      const double g = 9.80665, k0 = propagating_wave_number(omega, h, g);
-      EXPECT_NEAR(g * k0 * std::tanh(k0 * h) / (omega * omega), 1.0, 4e-16) << "h = " << h << ", ω = " << omega;
-    }
-  EXPECT_DOUBLE_EQ(propagating_wave_number(2.0, std::numeric_limits<double>::infinity(), 9.80665), 4.0 / 9.80665);
 }
 
 TEST(FiniteDepthGreen, MatchesTheIntegralReferenceFromShallowToDeepWater) {

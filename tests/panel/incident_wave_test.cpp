@@ -4,19 +4,11 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace hydrobem::panel {
 namespace {
 constexpr double kG = 9.81;
-}
-
-TEST(Dispersion, SatisfiesFiniteDepthRelationToRoundOff) {
-  for (double h : {0.82, 3.0, 200.0}) {
-    for (double w : {0.05, 0.3, 1.0, 5.0, 20.0}) {
-      const double k = wavenumber_from_omega(w, h, kG);
-      EXPECT_NEAR(k * std::tanh(k * h), w * w / kG, 1e-13 * w * w / kG) << "h " << h << " w " << w;
-    }
-  }
-  EXPECT_DOUBLE_EQ(wavenumber_from_omega(2.0, INFINITY, kG), 4.0 / kG);
 }
 
 TEST(IncidentWave, ElevationAtOriginIsTheUnitAmplitudeAndSatisfiesTheFreeSurfaceCondition) {
@@ -49,6 +41,12 @@ TEST(IncidentWave, PropagatesAlongItsHeading) {
   const double k = wave.wavenumber;
   EXPECT_NEAR(std::arg(wave.elevation(0.0, 0.5 / k)), -0.5, 1e-14);
   EXPECT_NEAR(std::arg(wave.elevation(0.5 / k, 0.0)), 0.0, 1e-14);
+}
+
+TEST(IncidentWave, TakesItsWaveNumberFromTheDispersionRelationAndRefusesZeroFrequency) {
+  const auto wave = IncidentWave::make(1.3, 30.0, 5.0, kG);
+  EXPECT_NEAR(wave.wavenumber * std::tanh(wave.wavenumber * 5.0), 1.3 * 1.3 / kG, 1e-15);
+  EXPECT_THROW(IncidentWave::make(0.0, 30.0, 5.0, kG), Error);
 }
 
 }  // namespace hydrobem::panel

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "green/finite_depth.hpp"
+#include "core/dispersion.hpp"
 #include "meshes/generators.hpp"
 #include "panel/mesh_resolution.hpp"
 
@@ -27,7 +27,7 @@ TEST(MeshResolution, ShortestResolvedWaveSpansSixMedianPanelsInDeepAndShallowWat
   for (double depth : {std::numeric_limits<double>::infinity(), 0.3}) {
     options.depth = depth;
     const double omega = highest_resolved_omega(surface, options);
-    const double k0 = green::propagating_wave_number(omega, depth, options.g);
+    const double k0 = core::wave_number(omega, depth, options.g);
     EXPECT_NEAR(2 * std::numbers::pi / k0, 6.0 * median, kRelative * median) << "depth " << depth;
   }
   // Finer meshes resolve higher frequencies: half the panel size, sqrt(2) times the frequency.

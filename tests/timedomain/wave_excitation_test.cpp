@@ -1,31 +1,19 @@
-// Wave excitation: dispersion, spectra, and a gauge record moved to the body by FFT.
+// Wave excitation: spectra, and a gauge record moved to the body by FFT.
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "rao/wamit_reader.hpp"
-#include "timedomain/dispersion.hpp"
 #include "timedomain/wave_excitation.hpp"
 
 namespace hydrobem::timedomain {
 namespace {
 
 const std::filesystem::path kData = HYDROBEM_TEST_DATA;
-
-TEST(Dispersion, SolvesFiniteDepthAndTheDeepWaterLimit) {
-  const double g = 9.81;
-  for (double h : {0.82, 3.0, 50.0}) {
-    for (double w : {0.3, 1.0, 4.0}) {
-      const double k = wave_number(w, g, h);
-      EXPECT_NEAR(g * k * std::tanh(k * h), w * w, 1e-12 * w * w) << "h = " << h << ", w = " << w;
-    }
-  }
-  EXPECT_DOUBLE_EQ(wave_number(2.0, g, std::numeric_limits<double>::infinity()), 4.0 / g);
-  EXPECT_THROW(wave_number(-1.0, g, 3.0), InputError);
-}
 
 TEST(WaveSpectrum, JonswapComponentsCarryTheVarianceOfTheSignificantHeight) {
   SpectrumOptions options;
@@ -61,7 +49,7 @@ TEST(WaveRecord, ARegularWaveAtAGaugeUpstreamGivesTheForceOfThatWaveAtTheOrigin)
   table.depth = 3.0;  // WAMIT's numeric files do not carry the depth
   const ExcitationTable excitation(table, "cyl");
   const double w = 3.0, a = 0.1, gauge_x = -4.0;
-  const double k = wave_number(w, 9.81, 3.0);
+  const double k = core::wave_number(w, 3.0, 9.81);
   WaveRecord record;
   record.step = 0.02;
   record.gauge_x = gauge_x;

@@ -36,16 +36,6 @@ TEST(SteadyWaves, FiniteDepthWaveKeepsStationWithTheShip) {
   }
 }
 
-TEST(SteadyWaves, WaveNumberSolvesTheAiryDispersionRelation) {
-  for (double depth : {0.05, 0.82, 30.0}) {
-    for (double omega : {0.5, 5.0, 40.0}) {
-      const double k = wave_number(omega, g, depth);
-      EXPECT_NEAR(omega * omega, g * k * std::tanh(k * depth), root_tolerance * omega * omega);
-    }
-  }
-  EXPECT_DOUBLE_EQ(wave_number(3.0, g, deep), 9.0 / g);
-}
-
 TEST(SteadyWaves, AngleOfAFrequencyInvertsTheEarthFrameFrequency) {
   const double speed = 0.8;
   for (double depth : {deep, 0.2}) {
