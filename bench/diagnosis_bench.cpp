@@ -4,19 +4,19 @@
 //
 //   build-<name>/bench/diagnosis_bench
 //
-// The experiment is written once by synthesize_experiment into a temporary folder: the FPSO of
-// tests/data/wamit/07 (deep water, 200 m) in wave groups around 0.6 rad/s at heading 140 deg with
-// a passing ship on its starboard side (so the wake and suction causes are applicable), extra
-// linear roll damping hidden, 3% sensor noise. Timed: load the folder, build the ship model and
+// The experiment is written once by synthesize_experiment into a temporary folder: the FPSO
+// experiment of tests/experiments/fpso_experiment.hpp (tests/data/wamit/07, deep water, gauge S1,
+// heading 140 deg, extra linear roll damping hidden, 3% sensor noise), here in wave groups around
+// 0.6 rad/s with a passing ship on its starboard side (so the wake and suction causes are
+// applicable). Timed: load the folder, build the ship model and
 // diagnose (what `hydrobem diagnose` does before it writes its report); the label names the cause.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
-#include <limits>
 
 #include "experiments/diagnosis.hpp"
 #include "experiments/synthesize.hpp"
-#include "rao/wamit_reader.hpp"
+#include "tests/experiments/fpso_experiment.hpp"
 
 namespace {
 
@@ -30,12 +30,8 @@ const fs::path kPrefix = fs::path(__FILE__).parent_path().parent_path() / "tests
 fs::path write_experiment() {
   const fs::path folder = fs::temp_directory_path() / "hydrobem_diagnosis_bench";
   fs::remove_all(folder);
-  SynthesisSpec spec;
-  spec.name = "bench";
-  spec.ship.hydrodynamics = prepare_hydrodynamics(rao::read_wamit_tables(kPrefix, rao::WamitScaling{1025.0, 9.80665, 1.0}), kPrefix.string());
-  spec.ship.mass = {1025.0 * 0.85 * 200.0 * 44.0 * 12.0, Eigen::Vector3d(0.0, 0.0, -1.0), Eigen::Vector3d(16.3, 54.0, 54.0)};
-  spec.depth = std::numeric_limits<double>::infinity();
-  spec.gauges = {{"S1", 0.0, -80.0}};
+  SynthesisSpec spec = testing::fpso_hidden_roll_damping_spec(
+      "bench", testing::fpso_ship_with(testing::read_fpso_hydrodynamics(kPrefix)), 10, 1200.0, 4.0);
   spec.passing_ship = PassingShip{180.0, 30.0, 9.0, 12.0, -400.0, 180.0, 600.0};
   spec.ship_length = 200.0, spec.ship_beam = 44.0, spec.ship_draft = 12.0;
   spec.waves.kind = SyntheticWaveKind::WaveGroups;
@@ -43,12 +39,6 @@ fs::path write_experiment() {
   spec.waves.group_bandwidth = 0.1;
   spec.waves.group_components = 5;
   spec.waves.significant_height = 2.0;
-  spec.waves.spectrum.heading_deg = 140.0;
-  spec.hidden = {Effect{Cause::ViscousRollDamping, {{"b44_linear", 2.0e8}}}};
-  spec.noise = {0.03, 0.03};
-  spec.repeats = 10;
-  spec.duration = 1200.0;
-  spec.sample_rate = 4.0;
   synthesize_experiment(spec, folder);
   return folder;
 }

@@ -5,7 +5,6 @@
 // Whether the named cause is the right one is diagnose()'s test, not this one.
 #include <algorithm>
 #include <filesystem>
-#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -14,6 +13,7 @@
 #include "experiments/cause.hpp"
 #include "experiments/synthesize.hpp"
 #include "tests/apps/cli_runner.hpp"
+#include "tests/experiments/fpso_experiment.hpp"
 #include "tests/experiments/fpso_model.hpp"
 
 namespace hydrobem::experiments {
@@ -24,21 +24,12 @@ using test::read_text;
 using test::run_hydrobem;
 using test::scratch_folder;
 
-// 3 repeats of 300 s at 2 Hz, roll damping hidden, 3% noise.
+// The FPSO experiment with roll damping hidden (fpso_experiment.hpp): 3 repeats of 300 s at 2 Hz
+// in a JONSWAP sea of Hs = 3 m, Tp = 11 s, after 100 s of warm-up.
 fs::path synthetic_experiment(const fs::path& scratch) {
-  SynthesisSpec spec;
-  spec.name = "cli";
-  spec.ship = testing::fpso_ship();
-  spec.depth = std::numeric_limits<double>::infinity();
-  spec.gauges = {{"S1", 0.0, -80.0}};
+  SynthesisSpec spec = testing::fpso_hidden_roll_damping_spec("cli", testing::fpso_ship(), 3, 300.0, 2.0);
   spec.waves.spectrum.significant_height = 3.0;
   spec.waves.spectrum.peak_period = 11.0;
-  spec.waves.spectrum.heading_deg = 140.0;
-  spec.hidden = {Effect{Cause::ViscousRollDamping, {{"b44_linear", 2.0e8}}}};
-  spec.noise = {0.03, 0.03};
-  spec.repeats = 3;
-  spec.duration = 300.0;
-  spec.sample_rate = 2.0;
   spec.warm_up = 100.0;
   const fs::path folder = scratch / "experiment";
   synthesize_experiment(spec, folder);
