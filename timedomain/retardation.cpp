@@ -55,20 +55,43 @@ void interpolate_over(std::vector<Eigen::MatrixXd>& values, const std::vector<do
   }
 }
 
-// Diagonal spikes: departure of B_ii(w_k) from the line through (w_k-1, B_k-1), (w_k+1, B_k+1).
+// The value at omega[k] (0 < k < n - 1) predicted from its neighbours without it: the Lagrange
+// polynomial through the samples up to two steps away on each side (a cubic inside the table, a
+// quadratic next to its ends, the line when it has three samples). A smooth maximum sampled
+// coarsely (B_33 of the 1:100 Esso Osaka at 0.94 rad/s steps: the line through the neighbours
+// misses it by 8.6-8.9 % of max|B_33|, the cubic by 1.6 %, the quadratic by 0.25 %) is predicted;
+// an isolated spike, which no smooth curve through its neighbours carries, is not.
+double predicted_from_neighbours(const std::vector<double>& omega, const std::vector<double>& values, std::size_t k) {
+  std::vector<std::size_t> nodes;
+  if (k >= 2) nodes.push_back(k - 2);
+  nodes.push_back(k - 1);
+  nodes.push_back(k + 1);
+  if (k + 2 < omega.size()) nodes.push_back(k + 2);
+  double sum = 0.0;
+  for (std::size_t a : nodes) {
+    double weight = 1.0;
+    for (std::size_t b : nodes)
+      if (b != a) weight *= (omega[k] - omega[b]) / (omega[a] - omega[b]);
+    sum += weight * values[a];
+  }
+  return sum;
+}
+
+// Diagonal spikes: departure of B_ii(w_k) from its prediction by the neighbours (above), as a
+// fraction of max|B_ii|; a spike is a local maximum of that departure above the tolerance.
 std::vector<bool> find_spikes(const std::vector<Eigen::MatrixXd>& damping, const std::vector<double>& omega,
                               double tolerance, std::vector<std::string>& warnings) {
   const std::size_t n = omega.size();
   std::vector<bool> flagged(n, false);
   for (int i = 0; i < kModes; ++i) {
+    std::vector<double> diagonal(n);
+    for (std::size_t k = 0; k < n; ++k) diagonal[k] = damping[k](i, i);
     double peak = 0.0;
-    for (const auto& b : damping) peak = std::max(peak, std::abs(b(i, i)));
+    for (double b : diagonal) peak = std::max(peak, std::abs(b));
     if (peak == 0.0) continue;
     std::vector<double> departures(n, 0.0);
-    for (std::size_t k = 1; k + 1 < n; ++k) {
-      const double s = (omega[k] - omega[k - 1]) / (omega[k + 1] - omega[k - 1]);
-      departures[k] = std::abs(damping[k](i, i) - ((1.0 - s) * damping[k - 1](i, i) + s * damping[k + 1](i, i))) / peak;
-    }
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      departures[k] = std::abs(diagonal[k] - predicted_from_neighbours(omega, diagonal, k)) / peak;
     for (std::size_t k = 1; k + 1 < n; ++k) {
       const double departure = departures[k];
       if (departure > tolerance && departure >= departures[k - 1] && departure >= departures[k + 1]) {

@@ -16,9 +16,11 @@
 //   [1, 8]; 3 when the samples change sign), until it falls to `tail_cutoff` of B_ij(w_N).
 // - B is linear between samples and its transform is exact for that interpolant
 //   (timedomain/oscillatory_integral.hpp), so no frequency step or aliasing enters K.
-// - Irregular-frequency spikes are found on the diagonal (a sample that departs from the line
-//   through its neighbours by more than `spike_tolerance` of max|B_ii|); they are reported, and
-//   replaced by that line across the whole matrix when `remove_spikes` is set.
+// - Irregular-frequency spikes are found on the diagonal (a sample that departs from the cubic
+//   through the samples up to two steps away on each side, a quadratic at the ends, by more than
+//   `spike_tolerance` of max|B_ii|: a smooth but coarsely sampled peak is not a spike); they are
+//   reported, and replaced by the line through their neighbours across the whole matrix when
+//   `remove_spikes` is set.
 // Warnings are returned as data with the numbers that triggered them.
 #include <string>
 #include <vector>
@@ -42,7 +44,7 @@ struct RetardationOptions {
   double memory_tolerance = 1e-3;  // automatic duration: |K_ij| stays below this * sqrt(max|K_ii| max|K_jj|)
   int tail_fit_points = 6;        // samples at the top of the table that fix the tail exponent
   double tail_cutoff = 1e-3;      // the tail ends where (w_N/w)^n falls to this
-  double spike_tolerance = 0.05;  // spike: departure from neighbours > this * max|B_ii|
+  double spike_tolerance = 0.05;  // spike: departure from the neighbours' cubic > this * max|B_ii|
   bool remove_spikes = false;     // replace spikes by the line through their neighbours
   double short_table_tolerance = 0.05;  // warn when |B_ii(w_N)| > this * max|B_ii|
   double kramers_kronig_tolerance = 0.05;  // warn when the Kramers-Kronig error exceeds this

@@ -98,6 +98,44 @@ TEST(Retardation, FlagsAndRemovesAnIrregularFrequencySpike) {
   EXPECT_NEAR(cleaned.matrix_at(0.5)(2, 2), analytic_kernel(0.5), kTolerance);
 }
 
+// A smooth hump B_33 = (w/w0)^2 exp(1 - (w/w0)^2), w0 = 3 rad/s, sampled every 0.6 rad/s as a
+// coarse WAMIT run would be: the line through the neighbours of its peak misses it by 7.8 % of
+// max|B_33|, the cubic through two neighbours each side by 1.2 %.
+rao::HydroDatabase coarse_hump_table() {
+  rao::HydroDatabase table;
+  constexpr double kPeakFrequency = 3.0, kStep = 0.6;
+  for (int k = 1; k <= 40; ++k) {
+    const double w = kStep * k, x = w / kPeakFrequency;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Identity(6, 6), b = Eigen::MatrixXd::Zero(6, 6);
+    b(2, 2) = x * x * std::exp(1.0 - x * x);
+    table.omega.push_back(w);
+    table.added_mass.push_back(a);
+    table.damping.push_back(b);
+  }
+  table.added_mass_infinite = Eigen::MatrixXd::Identity(6, 6);
+  return table;
+}
+
+bool has_spike_warning(const RetardationFunctions& memory) {
+  for (const auto& w : memory.warnings)
+    if (w.find("spike") != std::string::npos) return true;
+  return false;
+}
+
+TEST(Retardation, ACoarselySampledSmoothPeakIsNotASpikeButAnIsolatedJumpThereIs) {
+  rao::HydroDatabase table = coarse_hump_table();
+  RetardationOptions options;
+  options.memory_duration = 20.0;
+  EXPECT_FALSE(has_spike_warning(compute_retardation(table, options)));
+  table.damping[4](2, 2) += 0.2;  // w = 3 rad/s, on the peak: 20 % of max|B_33|
+  const RetardationFunctions spiked = compute_retardation(table, options);
+  ASSERT_TRUE(has_spike_warning(spiked));
+  int spikes = 0;
+  for (const auto& w : spiked.warnings) spikes += w.find("spike") != std::string::npos;
+  EXPECT_EQ(spikes, 1);
+  EXPECT_NE(spiked.warnings.front().find("spike at w = 3 "), std::string::npos) << spiked.warnings.front();
+}
+
 TEST(Retardation, RejectsATableWithoutDamping) {
   rao::HydroDatabase table = rational_heave_table();
   for (auto& b : table.damping) b.setZero();
