@@ -42,6 +42,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/toml_reader.hpp"
+#include "experiments/spectral.hpp"
 #include "rao/plots.hpp"
 #include "wake/kelvin_wake.hpp"
 #include "wake/passing_track.hpp"
@@ -176,19 +177,12 @@ WakeCase read_case(const fs::path& path) {
   return c;
 }
 
-// One-sided amplitude spectrum (m) of a uniformly sampled series, bins 0 .. n/2.
+// The one-sided DFT amplitude (m) of a series with its mean removed, bins 0 .. n/2
+// (experiments/spectral.hpp).
 std::vector<double> amplitude_spectrum(const std::vector<double>& series) {
-  const std::size_t n = series.size();
-  double mean = 0.0;
-  for (double v : series) mean += v;
-  mean /= static_cast<double>(n);
-  std::vector<double> spectrum;
-  for (std::size_t m = 0; 2 * m <= n; ++m) {
-    std::complex<double> sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += (series[i] - mean) * std::polar(1.0, -2.0 * pi * m * i / n);
-    spectrum.push_back(std::abs(sum) * ((m == 0 || 2 * m == n) ? 1.0 : 2.0) / n);
-  }
-  return spectrum;
+  Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(series.data(), static_cast<Eigen::Index>(series.size()));
+  x.array() -= x.mean();
+  return experiments::amplitude_spectrum(x);
 }
 
 struct Arguments {

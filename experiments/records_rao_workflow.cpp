@@ -198,16 +198,17 @@ std::vector<ChannelSpectra> amplitude_spectra(const Experiment& e, const Amplitu
       if (inside(b, f)) return true;
     return false;
   };
-  // One-sided amplitudes 2 |Y_k| / N of x minus its mean, k >= 1, on the bins inside the bands.
+  // The amplitude spectrum (experiments/spectral.hpp) of x minus its mean, k >= 1, on the bins
+  // inside the bands.
   auto spectrum = [&](const std::string& run, const Eigen::VectorXd& x, double step) {
     const Eigen::Index n = x.size();
-    const ComplexVector y = real_fft(x.array() - x.mean(), n);
+    const std::vector<double> a = amplitude_spectrum(x.array() - x.mean());
     RunSpectrum s{run, {}, {}};
-    for (std::size_t k = 1; k < y.size(); ++k) {
+    for (std::size_t k = 1; k < a.size(); ++k) {
       const double f = bin_frequency(static_cast<Eigen::Index>(k), n, step) / (2.0 * kPi);
       if (!in_band(f)) continue;
       s.frequency_hz.push_back(f);
-      s.amplitude.push_back(2.0 * std::abs(y[k]) / static_cast<double>(n));
+      s.amplitude.push_back(a[k]);
     }
     return s;
   };
@@ -238,7 +239,7 @@ std::vector<std::filesystem::path> write_amplitude_spectra(const std::vector<Cha
     const std::string what = c.mode ? c.channel : "elevation at gauge " + c.channel;
     const std::filesystem::path csv = folder / ("spectrum_" + c.channel + ".csv");
     write_file_atomically(csv, [&](std::ostream& s) {
-      s << "# amplitude spectrum of the " << what << ": 2 |DFT| / N of the whole record, mean removed, no window\n"
+      s << "# amplitude spectrum of the " << what << ": 2 |DFT| / N (|DFT| / N at Nyquist) of the whole record, mean removed, no window\n"
         << "run,f_hz,amplitude_" << unit << '\n' << std::setprecision(8);
       for (const RunSpectrum& r : c.runs)
         for (std::size_t k = 0; k < r.frequency_hz.size(); ++k) s << r.run << ',' << r.frequency_hz[k] << ',' << r.amplitude[k] * scale << '\n';

@@ -54,8 +54,9 @@ std::vector<std::filesystem::path> write_records_raos(const RecordsRaoOutcome& o
 // The seed's Figures 9-11: the amplitude spectrum of every run's gauge record and motions, from
 // the DFT of the whole record with its mean removed and no window (the seed's estimator, (a) of
 // experiments/records_rao.hpp): the amplitude of the harmonic on bin k, a_k = 2 |Y_k| / N
-// (experiments/spectral.hpp), at f_k = k / (N dt) (Hz), k >= 1, for the bins inside the bands
-// [f_min, f_max]. In memory SI (m, rad); the files write rotations in deg.
+// (amplitude_spectrum of experiments/spectral.hpp; |Y_k| / N at Nyquist), at f_k = k / (N dt)
+// (Hz), k >= 1, for the bins inside the bands [f_min, f_max]. In memory SI (m, rad); the files
+// write rotations in deg.
 struct SpectrumBand {
   double f_min_hz = 0.0;
   double f_max_hz = 0.0;

@@ -74,6 +74,18 @@ Eigen::VectorXd inverse_real_fft(const ComplexVector& bins, Eigen::Index length)
   return Eigen::Map<const Eigen::VectorXd>(signal.get(), length) / static_cast<double>(length);
 }
 
+std::vector<double> amplitude_spectrum(const Eigen::VectorXd& x) {
+  const Eigen::Index n = x.size();
+  HYDROBEM_VERIFY(n > 0, "an amplitude spectrum of no samples");
+  const ComplexVector bins = real_fft(x, n);
+  std::vector<double> amplitude(bins.size());
+  for (std::size_t k = 0; k < bins.size(); ++k) {
+    const bool unpaired = k == 0 || (n % 2 == 0 && static_cast<Eigen::Index>(k) == n / 2);
+    amplitude[k] = (unpaired ? 1.0 : 2.0) * std::abs(bins[k]) / static_cast<double>(n);
+  }
+  return amplitude;
+}
+
 Eigen::Index padded_length(Eigen::Index n) {
   Eigen::Index padded = 1;
   while (padded < 2 * n) padded *= 2;

@@ -22,6 +22,13 @@ ComplexVector real_fft(const Eigen::VectorXd& x, Eigen::Index length);
 // length, Y_{length/2} are ignored: the signal is real).
 Eigen::VectorXd inverse_real_fft(const ComplexVector& bins, Eigen::Index length);
 
+// The one-sided amplitude spectrum of x (its N samples, no padding, no window), k = 0..N/2:
+// a_k = 2 |Y_k| / N for 0 < k < N/2, and |Y_k| / N for the bins without a negative-frequency
+// twin, k = 0 (the mean) and, for even N, k = N/2 (Nyquist). So a harmonic a cos(w_k t + phi) on
+// a bin 0 < k < N/2 gives a_k = a, and a constant c gives a_0 = |c| (from the convention above:
+// Y_k = (N/2) A on such a bin, Y_0 = N c; at Nyquist only a cos(pi n) is seen, Y_{N/2} = N a).
+std::vector<double> amplitude_spectrum(const Eigen::VectorXd& x);
+
 // The smallest power of two >= 2 n: zero padding that keeps a non-causal kernel from wrapping.
 Eigen::Index padded_length(Eigen::Index n);
 
