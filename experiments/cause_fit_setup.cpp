@@ -24,7 +24,8 @@ double measured_rms(const ForwardModel& model, Mode mode) {
 // BoundedLog keeps a factor within (1/4, 4): value = exp(L tanh(u / L)), L = ln 4. Without the
 // bound, a gauge gain or an inertia factor can "explain" motions far smaller than predicted by
 // switching the response off (gain -> infinity), a degenerate fit rather than a cause.
-const double kFactorBound = std::log(4.0);
+constexpr double kFactorLimit = 4.0;
+const double kFactorBound = std::log(kFactorLimit);
 
 }  // namespace
 
@@ -67,6 +68,27 @@ double slope(Transform t, double u) {
     return to_value(t, u) * (1.0 - th * th);
   }
   return 1.0;
+}
+
+std::optional<double> bound_reached(Transform t, double value) {
+  if (t != Transform::BoundedLog || !(value > 0.0)) return std::nullopt;
+  const double log_value = std::log(value);
+  if (log_value > kFactorBound - kBoundMargin) return kFactorLimit;
+  if (log_value < -(kFactorBound - kBoundMargin)) return 1.0 / kFactorLimit;
+  return std::nullopt;
+}
+
+std::vector<ParameterAtBound> parameters_at_bound(const std::vector<Effect>& effects) {
+  std::vector<ParameterAtBound> out;
+  for (const Effect& e : effects) {
+    const std::vector<CauseParameter>& list = cause_parameters(e.cause);
+    const std::vector<Transform> t = transforms(e.cause);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const double value = e.parameter(list[i].name);
+      if (const std::optional<double> bound = bound_reached(t[i], value)) out.push_back({list[i].name, value, *bound});
+    }
+  }
+  return out;
 }
 
 CauseFitSetup cause_fit_setup(Cause cause, const ForwardModel& model) {

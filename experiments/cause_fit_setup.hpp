@@ -19,6 +19,17 @@
 // Parameters whose cost has several minima (heading and time offsets, misalignment, the Kelvin
 // speed) start from the best point of a coarse grid of the first parameter; the others from the
 // neutral value.
+//
+// A fit at a bound: the factors' BoundedLog range (1/4, 4) is the only bound a fit can end at
+// without that being the answer "no effect". A factor is at its bound B when |ln(p / B)| <
+// kBoundMargin = 0.01 (within 1 %): there the transform's slope d ln p / du = 1 - tanh^2(u / L)
+// has fallen below 1.5 % of its value at p = 1, so what holds the parameter is the transform, not
+// the data (and the delta-method standard error shrinks by the same factor); the largest factors
+// the detection tests recover (1.15) lie far inside (ln(4 / 1.15) = 1.25). NonNegative's 0 is the
+// neutral value of its parameter (no damping, spring or suction added): a parameter clamped there
+// adds nothing to the prediction, so it is not a bound in this sense. Log and Linear are unbounded.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -38,6 +49,23 @@ double to_value(Transform t, double u);
 double to_fitted(Transform t, double value);
 // d value / d u, for the delta method.
 double slope(Transform t, double u);
+
+// |ln(p / B)| below which a BoundedLog factor p is at its bound B (see above).
+inline constexpr double kBoundMargin = 0.01;
+
+// The bound B (1/4 or 4) that `value` lies at under transform `t`, or nothing (see above).
+std::optional<double> bound_reached(Transform t, double value);
+
+// A fitted parameter at a bound of its range: the fit explained the data only by leaving the
+// cause's physical range.
+struct ParameterAtBound {
+  std::string name;    // as in cause_parameters()
+  double value = 0.0;  // fitted
+  double bound = 0.0;  // B
+};
+
+// The parameters of `effects` at a bound, in the effects' and their parameters' order.
+std::vector<ParameterAtBound> parameters_at_bound(const std::vector<Effect>& effects);
 
 struct CauseFitSetup {
   Cause cause = Cause::None;

@@ -21,8 +21,10 @@
 // - its held-out error on repeat i is that of the fit without i: per repeat the root mean square
 //   over the measured modes of their NRMSE;
 // - the noise rule of diagnosis_selection.hpp decides whether the held-out gain over the model it
-//   extends is larger than fitting noise gives; the significant candidate with the lowest held-out
-//   error is the pass's finding; the next pass fits every other cause on top of the findings.
+//   extends is larger than fitting noise gives, and rejects a fit with a parameter at a bound of
+//   its range or one that explains none of the motion it improves; the significant candidate
+//   with the lowest held-out error is the pass's finding; the next pass fits every other cause
+//   on top of the findings.
 
 namespace hydrobem::experiments {
 namespace {
@@ -214,7 +216,9 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
     }
     null_gains[static_cast<std::size_t>(s)] = before > 0.0 ? (before - after) / before : 0.0;
   });
-  const SelectionOutcome outcome = select(base.held_out, out.as_base.held_out, null_gains,
+  fit.at_bound = full.at_bound;
+  fit.explains_nothing = modes_explaining_nothing(base.held_out_modes, fit.error_after);
+  const SelectionOutcome outcome = select(base.held_out, out.as_base.held_out, null_gains, fit.at_bound, fit.explains_nothing,
                                           {options.significance, options.minimum_relative_gain, candidates_in_pass});
   fit.significant = outcome.significant;
 

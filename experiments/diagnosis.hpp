@@ -7,7 +7,9 @@
 // 2. Candidates: each cause's parameters fitted (Levenberg-Marquardt, experiments/least_squares.hpp)
 //    to the measured motions of the training repeats; held-out error by leave-one-repeat-out.
 // 3. Selection: a cause is a finding only when its held-out gain beats what fitting noise gives
-//    (the rule is stated in diagnosis.cpp and in the report's evidence); the best one is `cause`.
+//    none of its fitted parameters ended at a bound of its range, and it explains some of the
+//    motion it improves (the rule is stated in experiments/diagnosis_selection.hpp and in the
+//    report's evidence); the best one is `cause`.
 //    A second pass fits every remaining cause on top of the first finding (two causes at once).
 // The report's JSON form is spec/measured-data.md's (baseline, findings, cause).
 #include <functional>
@@ -17,6 +19,8 @@
 #include <vector>
 
 #include "experiments/cause.hpp"
+#include "experiments/cause_fit_setup.hpp"
+#include "experiments/diagnosis_selection.hpp"
 #include "experiments/experiment_folder.hpp"
 #include "experiments/misfit.hpp"
 #include "experiments/replay.hpp"
@@ -60,6 +64,8 @@ struct CandidateFit {
   double held_out_error = 0.0;                 // held-out score over all modes and repeats
   double aic = 0.0;                            // relative to the model it extends
   bool significant = false;                    // passed the noise rule
+  std::vector<ParameterAtBound> at_bound;      // fitted parameters at a bound: rejected by rule (d)
+  std::vector<UnexplainedMode> explains_nothing;  // every mode it improves left unexplained: rejected by rule (e)
   bool applicable = true;                      // false: the experiment lacks what the cause needs
   std::string evidence;                        // one line, for the report
 };

@@ -40,6 +40,26 @@ nlohmann::json parameters_json(const CandidateFit& fit) {
   return out;
 }
 
+nlohmann::json at_bound_json(const CandidateFit& fit) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ParameterAtBound& p : fit.at_bound) out.push_back({{"parameter", p.name}, {"value", p.value}, {"bound", p.bound}});
+  return out;
+}
+
+nlohmann::json explains_nothing_json(const CandidateFit& fit) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const UnexplainedMode& m : fit.explains_nothing)
+    out.push_back({{"mode", to_string(m.mode)}, {"before", number_or_null(m.before)}, {"after", number_or_null(m.after)}});
+  return out;
+}
+
+// candidates.csv's explains_nothing cell: the modes of rule (e), ';'-separated.
+std::string explains_nothing_cell(const CandidateFit& fit) {
+  std::string text;
+  for (const UnexplainedMode& m : fit.explains_nothing) text += (text.empty() ? "" : ";") + to_string(m.mode);
+  return text;
+}
+
 nlohmann::json uncertainty_json(const CandidateFit& fit) {
   nlohmann::json out = nlohmann::json::object();
   for (const FittedParameter& p : fit.parameters)
@@ -60,6 +80,25 @@ std::string fixed(double value, int digits = 3) {
   std::ostringstream s;
   s << std::setprecision(digits) << value;
   return s.str();
+}
+
+// The report's "significant" cell: yes, no, or no with the parameters at a bound (rule (d)) and
+// the modes it improves without explaining them (rule (e)).
+std::string significance_text(const CandidateFit& fit) {
+  if (fit.significant) return "**yes**";
+  std::vector<std::string> reasons;
+  for (const ParameterAtBound& b : fit.at_bound) reasons.push_back(b.name + " at its bound " + fixed(b.bound));
+  if (!fit.explains_nothing.empty()) {
+    std::string unexplained = "explains nothing:";
+    for (std::size_t i = 0; i < fit.explains_nothing.size(); ++i) {
+      const UnexplainedMode& m = fit.explains_nothing[i];
+      unexplained += (i == 0 ? " " : ", ") + to_string(m.mode) + " NRMSE " + fixed(m.before) + " -> " + fixed(m.after);
+    }
+    reasons.push_back(unexplained);
+  }
+  std::string text = "no";
+  for (std::size_t i = 0; i < reasons.size(); ++i) text += (i == 0 ? " (" : "; ") + reasons[i];
+  return reasons.empty() ? text : text + ")";
 }
 
 // Numbers for TOML: enough digits to round-trip, always with a '.' or exponent (a float).
@@ -150,18 +189,18 @@ void write_time_plot(const Diagnosis& d, const RunResponses& r, const fs::path& 
   rao::write_svg(figure, path);
 }
 
-// Single-sided amplitude spectrum 2 |Y_k| / N for omega_k in (0, omega_limit].
-void amplitude_spectrum(const Eigen::VectorXd& x, double step, double omega_limit, std::vector<double>& omega,
-                        std::vector<double>& amplitude) {
+// The amplitude spectrum (experiments/spectral.hpp) for omega_k in (0, omega_limit].
+void amplitude_spectrum_below(const Eigen::VectorXd& x, double step, double omega_limit, std::vector<double>& omega,
+                              std::vector<double>& amplitude) {
   const Eigen::Index n = x.size();
-  const ComplexVector bins = real_fft(x, n);
+  const std::vector<double> all = amplitude_spectrum(x);
   omega.clear();
   amplitude.clear();
-  for (Eigen::Index k = 1; k < static_cast<Eigen::Index>(bins.size()); ++k) {
+  for (Eigen::Index k = 1; k < static_cast<Eigen::Index>(all.size()); ++k) {
     const double w = bin_frequency(k, n, step);
     if (w > omega_limit) break;
     omega.push_back(w);
-    amplitude.push_back(2.0 * std::abs(bins[static_cast<std::size_t>(k)]) / static_cast<double>(n));
+    amplitude.push_back(all[static_cast<std::size_t>(k)]);
   }
 }
 
@@ -180,7 +219,7 @@ void write_spectrum_plot(const Diagnosis& d, const RunResponses& r, double omega
       rao::PlotCurve c;
       c.label = label;
       c.dashed = dashed;
-      amplitude_spectrum(m.col(i) * s, r.step, omega_limit, c.x, c.y);
+      amplitude_spectrum_below(m.col(i) * s, r.step, omega_limit, c.x, c.y);
       return c;
     };
     panel.curves.push_back(curve("measured", r.measured, false));
@@ -195,7 +234,7 @@ void write_candidates_csv(const Diagnosis& d, const fs::path& path) {
   std::vector<Mode> modes;
   for (const auto& [mode, value] : d.baseline) modes.push_back(mode);
   write_file_atomically(path, [&](std::ostream& s) {
-    s << "pass,base,cause,applicable,significant,held_out_error,aic,parameter,unit,value,uncertainty";
+    s << "pass,base,cause,applicable,significant,held_out_error,aic,parameter,unit,value,uncertainty,at_bound,explains_nothing";
     for (Mode m : modes) s << ",error_after_" << to_string(m);
     s << '\n' << std::setprecision(8);
     for (std::size_t p = 0; p < d.passes.size(); ++p) {
@@ -210,10 +249,14 @@ void write_candidates_csv(const Diagnosis& d, const fs::path& path) {
           s << ',';
           if (fit.applicable) s << fit.aic;
           s << ',';
-          if (parameter)
-            s << parameter->name << ',' << parameter->unit << ',' << parameter->value << ',' << parameter->uncertainty;
-          else
-            s << ",,,";
+          if (parameter) {
+            s << parameter->name << ',' << parameter->unit << ',' << parameter->value << ',' << parameter->uncertainty << ',';
+            for (const ParameterAtBound& b : fit.at_bound)
+              if (b.name == parameter->name) s << b.bound;
+          } else {
+            s << ",,,,";
+          }
+          s << ',' << explains_nothing_cell(fit);
           for (Mode m : modes) {
             s << ',';
             if (const auto found = fit.error_after.find(m); found != fit.error_after.end()) s << found->second;
@@ -386,7 +429,7 @@ void write_markdown(const Diagnosis& d, const Experiment& e, const std::vector<f
           const auto found = fit.error_after.find(m);
           s << ' ' << (found == fit.error_after.end() ? "" : fixed(found->second)) << " |";
         }
-        s << ' ' << fixed(fit.aic, 4) << " | " << (fit.significant ? "**yes**" : "no") << " |\n";
+        s << ' ' << fixed(fit.aic, 4) << " | " << significance_text(fit) << " |\n";
       }
       s << "\nEvidence:\n\n";
       for (const CandidateFit& fit : pass.candidates) s << "- `" << to_string(cause_of(fit)) << "`: " << fit.evidence << "\n";
@@ -398,11 +441,15 @@ void write_markdown(const Diagnosis& d, const Experiment& e, const std::vector<f
          "the fit (leave one repeat out). With d_i the drop of repeat i's held-out error from the model being extended to "
          "the candidate, a candidate is significant only when (a) d_i > 0 in more than two thirds of the repeats, (b) the "
          "one-sided t statistic of the d_i exceeds Student's quantile at 1 - alpha / K (Bonferroni over the K candidates of "
-         "the pass) and (c) the relative gain exceeds what the same fit reaches on null experiments whose residuals have "
-         "randomised Fourier phases, so that what it explains there is noise (experiments/diagnosis_selection.hpp; each "
-         "evidence line above gives the numbers). AIC is relative to the model extended (negative = better). The named "
-         "cause is the best-supported significant candidate; a second pass fits the remaining causes on top of it. See "
-         "docs/diagnosis.md.\n\n";
+         "the pass), (c) the relative gain exceeds what the same fit reaches on null experiments whose residuals have "
+         "randomised Fourier phases, so that what it explains there is noise, (d) no fitted parameter ended at a bound "
+         "of its range (a factor within 1 % of 1/4 or 4: the data were explained only by leaving the cause's physical "
+         "range), and (e) in at least one mode whose held-out NRMSE it lowers (by more than 1 %) it brings that NRMSE "
+         "below 0.95, i.e. explains more than 9.75 % of the measured variance (predicting no motion scores 1: a gain "
+         "made only by shrinking a wrong prediction is no evidence for the cause) (experiments/diagnosis_selection.hpp; "
+         "each evidence line above gives the numbers). AIC is relative to "
+         "the model extended (negative = better). The named cause is the best-supported significant candidate; a second "
+         "pass fits the remaining causes on top of it. See docs/diagnosis.md.\n\n";
 
     s << "## Extended model\n\n`extended_simulation.toml` (`hydrobem simulate extended_simulation.toml`) replays the first "
          "repeat with the extended model; its commented `[diagnosis]` block lists the causes the file format cannot state.\n\n";
@@ -443,6 +490,8 @@ nlohmann::json to_json(const Diagnosis& d) {
                             {"aic", fit.applicable ? number_or_null(fit.aic) : nullptr},
                             {"significant", fit.significant},
                             {"applicable", fit.applicable},
+                            {"at_bound", at_bound_json(fit)},
+                            {"explains_nothing", explains_nothing_json(fit)},
                             {"evidence", fit.evidence}});
     }
   }

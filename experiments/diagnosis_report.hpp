@@ -11,7 +11,10 @@
 //   "candidates": every candidate fit of every pass, [{"pass" (1 = on the plain model),
 //                 "base" [causes fixed in that pass], "cause", "parameters", "uncertainty",
 //                 "units" {name: unit}, "error_after", "held_out_error", "aic", "significant",
-//                 "applicable", "evidence"}]
+//                 "applicable", "at_bound" [{"parameter", "value", "bound"}: fitted parameters
+//                 at a bound of their range, which rejects the candidate], "explains_nothing"
+//                 [{"mode", "before", "after"}: the held-out NRMSE of every mode the candidate
+//                 improves when none of them falls below 0.95, which rejects it too], "evidence"}]
 //   "skipped_start_s": s left out of the errors at each record's start
 //   "warnings":   [text]
 // Parameter values are SI with the units of experiments/cause.hpp (angles in deg as there);
@@ -21,14 +24,19 @@
 // The report folder (every file atomically, core/atomic_file.hpp):
 //   report.md                    baseline error per mode; every candidate of every pass with its
 //                                parameters +- one standard error, held-out error, AIC and
-//                                whether it passed the selection rule; the named cause, the gain
+//                                whether it passed the selection rule (or which parameter
+//                                ended at its bound, which modes it improves without
+//                                explaining them); the named cause, the gain
 //                                (baseline -> extended, per mode); how causes were selected
 //   diagnosis.json               to_json above
-//   candidates.csv               one row per candidate and parameter (long form)
+//   candidates.csv               one row per candidate and parameter (long form; at_bound: the
+//                                bound the parameter ended at, empty when inside its range;
+//                                explains_nothing: the candidate's modes of rule (e), ';'-separated)
 //   diagnosis_<run>.svg          per run and measured mode: measured, plain-model and extended
 //                                responses (m, deg), each with its linear trend removed when the
 //                                misfit removes it (DiagnosisOptions::misfit.detrend)
-//   diagnosis_<run>_spectra.svg  their single-sided amplitude spectra 2 |Y_k| / N (m, deg)
+//   diagnosis_<run>_spectra.svg  their single-sided amplitude spectra 2 |Y_k| / N (m, deg;
+//                                amplitude_spectrum of experiments/spectral.hpp)
 //                                against omega (rad/s), experiments/spectral.hpp's DFT
 //   extended_simulation.toml     the extended model as a `hydrobem simulate` file
 //                                (timedomain/simulation_file.hpp) replaying the first run from

@@ -65,8 +65,23 @@ double student_t_quantile(double p, double dof) {
   return 0.5 * (lo + hi);
 }
 
+std::vector<UnexplainedMode> modes_explaining_nothing(const std::map<Mode, double>& base,
+                                                      const std::map<Mode, double>& extended) {
+  std::vector<UnexplainedMode> improved;
+  for (const auto& [mode, after] : extended) {
+    const auto found = base.find(mode);
+    HYDROBEM_VERIFY(found != base.end(), "no held-out error of the model extended in " << to_string(mode));
+    const double before = found->second;
+    if (!(after < (1.0 - kLoweredModeFraction) * before)) continue;
+    if (after < kExplainsNothingNrmse) return {};  // it explains some of a mode it improves
+    improved.push_back({mode, before, after});
+  }
+  return improved;
+}
+
 SelectionOutcome select(const std::vector<double>& base, const std::vector<double>& extended,
-                        const std::vector<double>& null_gains, const SelectionRule& rule) {
+                        const std::vector<double>& null_gains, const std::vector<ParameterAtBound>& at_bound,
+                        const std::vector<UnexplainedMode>& explains_nothing, const SelectionRule& rule) {
   HYDROBEM_VERIFY(base.size() == extended.size() && base.size() >= 2, "held-out errors of " << base.size() << " and "
                                                                                              << extended.size() << " repeats");
   SelectionOutcome out;
@@ -89,11 +104,25 @@ SelectionOutcome select(const std::vector<double>& base, const std::vector<doubl
   out.floor = rule.minimum_relative_gain;
   for (double g : null_gains) out.floor = std::max(out.floor, 2.0 * g);
   const bool majority = 3 * out.wins > 2 * out.repeats;
-  out.significant = majority && out.t_statistic > out.t_threshold && out.relative_gain > out.floor;
+  out.at_bound = at_bound;
+  out.explains_nothing = explains_nothing;
+  out.significant = majority && out.t_statistic > out.t_threshold && out.relative_gain > out.floor && at_bound.empty() &&
+                    explains_nothing.empty();
   std::ostringstream s;
   s << std::setprecision(3) << "drop in " << out.wins << " of " << out.repeats << " repeats, t = " << out.t_statistic
     << (out.t_statistic > out.t_threshold ? " > " : " <= ") << out.t_threshold << ", gain " << percent(out.relative_gain)
     << (out.relative_gain > out.floor ? " > " : " <= ") << "floor " << percent(out.floor);
+  for (std::size_t i = 0; i < at_bound.size(); ++i)
+    s << (i == 0 ? "; rejected: " : ", ") << "parameter " << at_bound[i].name << " = " << at_bound[i].value << " at its bound "
+      << at_bound[i].bound;
+  if (!explains_nothing.empty()) {
+    s << (at_bound.empty() ? "; rejected: " : "; ") << "explains none of the motion it improves (NRMSE >= " << kExplainsNothingNrmse
+      << ':';
+    for (std::size_t i = 0; i < explains_nothing.size(); ++i)
+      s << (i == 0 ? " " : ", ") << to_string(explains_nothing[i].mode) << ' ' << explains_nothing[i].before << " -> "
+        << explains_nothing[i].after;
+    s << ')';
+  }
   out.summary = s.str();
   return out;
 }

@@ -185,9 +185,9 @@ struct DetectionCase {
   Sea sea;
 };
 
-// The test body every detection case runs: `cause` is the hidden one and its value is recovered.
-inline void expect_detected(const DetectionCase& c) {
-  const Detected out = diagnose_synthetic({c.hidden}, c.seed, c.tag, 1, c.sampling, c.sea);
+// What every detection case checks of its diagnosis `out`: `cause` is the hidden one and its
+// value is recovered.
+inline void check_detected(const DetectionCase& c, const Detected& out) {
   const Diagnosis& d = out.diagnosis;
   ASSERT_EQ(to_string(d.cause), to_string(c.hidden.cause)) << explain(d);
   ASSERT_FALSE(d.findings.empty());
@@ -196,6 +196,19 @@ inline void expect_detected(const DetectionCase& c) {
   ::testing::Test::RecordProperty("fitted", std::to_string(value));  // in --gtest_output=xml, for docs/diagnosis.md
   ::testing::Test::RecordProperty("evidence", d.findings.front().evidence);
   EXPECT_NEAR(value, hidden, tolerance) << c.check.what << explain(d);
+}
+
+inline Detected diagnose_case(const DetectionCase& c) { return diagnose_synthetic({c.hidden}, c.seed, c.tag, 1, c.sampling, c.sea); }
+
+// The test body every detection case runs.
+inline void expect_detected(const DetectionCase& c) { check_detected(c, diagnose_case(c)); }
+
+// The first-pass candidate of `cause`, or null.
+inline const CandidateFit* first_pass_candidate(const Diagnosis& d, Cause cause) {
+  if (d.passes.empty()) return nullptr;
+  for (const CandidateFit& c : d.passes.front().candidates)
+    if (c.effects.back().cause == cause) return &c;
+  return nullptr;
 }
 
 inline void PrintTo(const DetectionCase& c, std::ostream* os) { *os << c.tag; }

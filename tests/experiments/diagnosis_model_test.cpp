@@ -3,6 +3,7 @@
 // detection_*_test.cpp): the forward model without effects is the replay, each cause's
 // fit recovers what was put in, and the noise rule's statistics are right.
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -132,14 +133,86 @@ TEST(StudentT, QuantilesMatchTheTables) {
 
 TEST(Selection, AcceptsAConsistentGainAndRefusesAnInconsistentOne) {
   const SelectionRule rule{0.05, 0.01, 10};
-  const SelectionOutcome clear = select({0.5, 0.52, 0.49, 0.51, 0.5, 0.48}, {0.3, 0.31, 0.29, 0.33, 0.3, 0.28}, {0.001}, rule);
+  const SelectionOutcome clear = select({0.5, 0.52, 0.49, 0.51, 0.5, 0.48}, {0.3, 0.31, 0.29, 0.33, 0.3, 0.28}, {0.001}, {}, {}, rule);
   EXPECT_TRUE(clear.significant) << clear.summary;
-  const SelectionOutcome mixed = select({0.5, 0.52, 0.49, 0.51, 0.5, 0.48}, {0.3, 0.6, 0.29, 0.6, 0.3, 0.5}, {0.001}, rule);
+  const SelectionOutcome mixed = select({0.5, 0.52, 0.49, 0.51, 0.5, 0.48}, {0.3, 0.6, 0.29, 0.6, 0.3, 0.5}, {0.001}, {}, {}, rule);
   EXPECT_FALSE(mixed.significant) << mixed.summary;
-  const SelectionOutcome tiny = select({0.5, 0.5, 0.5, 0.5}, {0.499, 0.499, 0.499, 0.4991}, {0.0}, rule);
+  const SelectionOutcome tiny = select({0.5, 0.5, 0.5, 0.5}, {0.499, 0.499, 0.499, 0.4991}, {0.0}, {}, {}, rule);
   EXPECT_FALSE(tiny.significant) << tiny.summary;  // below the 1 % floor
-  const SelectionOutcome noisy = select({0.5, 0.52, 0.49, 0.51}, {0.45, 0.47, 0.44, 0.46}, {0.06}, rule);
+  const SelectionOutcome noisy = select({0.5, 0.52, 0.49, 0.51}, {0.45, 0.47, 0.44, 0.46}, {0.06}, {}, {}, rule);
   EXPECT_FALSE(noisy.significant) << noisy.summary;  // 10 % gain, but the null experiment reached 6 %
+}
+
+TEST(Selection, RejectsAClearGainWhoseFitEndedAtABoundAndSaysWhich) {
+  const SelectionRule rule{0.05, 0.01, 10};
+  const std::vector<double> base{0.5, 0.52, 0.49, 0.51, 0.5, 0.48}, extended{0.3, 0.31, 0.29, 0.33, 0.3, 0.28};
+  // A gauge gain fitted at 3.999 (the wave response switched off) against the bound 4.
+  const std::vector<ParameterAtBound> at_bound = parameters_at_bound({Effect{Cause::WaveGaugeGain, {{"gauge_gain", 3.999}}}});
+  ASSERT_EQ(at_bound.size(), 1u);
+  const SelectionOutcome rejected = select(base, extended, {0.001}, at_bound, {}, rule);
+  EXPECT_FALSE(rejected.significant) << rejected.summary;
+  EXPECT_GT(rejected.t_statistic, rejected.t_threshold);  // (a)-(c) alone would accept it
+  EXPECT_NE(rejected.summary.find("rejected: parameter gauge_gain = 4 at its bound 4"), std::string::npos) << rejected.summary;
+  ASSERT_EQ(rejected.at_bound.size(), 1u);
+  EXPECT_EQ(rejected.at_bound.front().bound, 4.0);
+}
+
+// Rule (e), with the held-out NRMSE per mode of the 8 m/s wake case (docs/diagnosis.md, sec. 4):
+// the plain model over-predicts every wave-frequency mode.
+const std::map<Mode, double> kOverPredicted{{Mode::Sway, 1.10}, {Mode::Heave, 3.79}, {Mode::Roll, 6.80}, {Mode::Pitch, 3.97}};
+
+TEST(Selection, RejectsAClearGainThatOnlySwitchesTheResponseOffAndSaysWhere) {
+  const SelectionRule rule{0.05, 0.01, 10};
+  const std::vector<double> base{3.6, 3.7, 3.5, 3.6, 3.7}, extended{2.4, 2.5, 2.3, 2.4, 2.4};
+  // A roll damping of 9e17 N m s/rad: roll predicted zero (NRMSE 1); sway nudged by 0.01 %
+  // through the coupling (below kLoweredModeFraction, not a mode it improves).
+  const std::map<Mode, double> switched_off{{Mode::Sway, 1.0999}, {Mode::Heave, 3.79}, {Mode::Roll, 1.0}, {Mode::Pitch, 3.98}};
+  const std::vector<UnexplainedMode> unexplained = modes_explaining_nothing(kOverPredicted, switched_off);
+  ASSERT_EQ(unexplained.size(), 1u);
+  EXPECT_EQ(unexplained.front().mode, Mode::Roll);
+  EXPECT_EQ(unexplained.front().before, 6.8);
+  EXPECT_EQ(unexplained.front().after, 1.0);
+  const SelectionOutcome rejected = select(base, extended, {0.001}, {}, unexplained, rule);
+  EXPECT_FALSE(rejected.significant) << rejected.summary;
+  EXPECT_GT(rejected.t_statistic, rejected.t_threshold);  // (a)-(d) alone would accept it
+  EXPECT_NE(rejected.summary.find("rejected: explains none of the motion it improves (NRMSE >= 0.95: roll 6.8 -> 1)"),
+            std::string::npos)
+      << rejected.summary;
+  // A heading far off: every mode it improves is still worse than predicting no motion.
+  const std::map<Mode, double> far_off{{Mode::Sway, 1.02}, {Mode::Heave, 3.11}, {Mode::Roll, 2.23}, {Mode::Pitch, 2.82}};
+  EXPECT_EQ(modes_explaining_nothing(kOverPredicted, far_off).size(), 4u);
+}
+
+TEST(Selection, KeepsACandidateThatExplainsOneModeItImproves) {
+  // The Kelvin heading of the same case: roll 6.8 -> 0.117, heave and pitch still far off.
+  const std::map<Mode, double> kelvin{{Mode::Sway, 0.998}, {Mode::Heave, 3.04}, {Mode::Roll, 0.117}, {Mode::Pitch, 2.63}};
+  EXPECT_TRUE(modes_explaining_nothing(kOverPredicted, kelvin).empty());
+  const SelectionOutcome kept = select({3.6, 3.7, 3.5, 3.6, 3.7}, {1.8, 1.8, 1.7, 1.8, 1.9}, {0.001}, {},
+                                       modes_explaining_nothing(kOverPredicted, kelvin), {0.05, 0.01, 10});
+  EXPECT_TRUE(kept.significant) << kept.summary;
+  EXPECT_EQ(kept.summary.find("explains none"), std::string::npos) << kept.summary;
+  // Just below the threshold counts as explained (9.75 % of the variance); a candidate that
+  // improves no mode is left to rule (c).
+  EXPECT_TRUE(modes_explaining_nothing({{Mode::Roll, 2.0}}, {{Mode::Roll, 0.949}}).empty());
+  EXPECT_EQ(modes_explaining_nothing({{Mode::Roll, 2.0}}, {{Mode::Roll, 0.95}}).size(), 1u);
+  EXPECT_TRUE(modes_explaining_nothing(kOverPredicted, kOverPredicted).empty());
+}
+
+TEST(BoundReached, FlagsFactorsWithinOnePercentOfAQuarterOrFourOnly) {
+  // kBoundMargin: |ln(p / B)| < 0.01, so 4 e^{-0.01} = 3.960 is the edge.
+  EXPECT_EQ(bound_reached(Transform::BoundedLog, 3.97), 4.0);
+  EXPECT_EQ(bound_reached(Transform::BoundedLog, 0.2510), 0.25);
+  EXPECT_FALSE(bound_reached(Transform::BoundedLog, 3.95).has_value());
+  EXPECT_FALSE(bound_reached(Transform::BoundedLog, 1.15).has_value());
+  // Clamped at the neutral 0 (no damping added), or unbounded: never at a bound.
+  EXPECT_FALSE(bound_reached(Transform::NonNegative, 0.0).has_value());
+  EXPECT_FALSE(bound_reached(Transform::Log, 1e6).has_value());
+  // Of an effect: only its bounded parameters, by name.
+  const std::vector<ParameterAtBound> inertia =
+      parameters_at_bound({Effect{Cause::InertiaError, {{"roll_inertia_factor", 1.02}, {"pitch_inertia_factor", 0.2501}}}});
+  ASSERT_EQ(inertia.size(), 1u);
+  EXPECT_EQ(inertia.front().name, "pitch_inertia_factor");
+  EXPECT_EQ(inertia.front().bound, 0.25);
 }
 
 // The fit of each cause alone on its own forward model's data, 3 % noise: the parameter comes

@@ -42,6 +42,33 @@ CandidateFit roll_damping_fit() {
   return fit;
 }
 
+// A gauge gain that "explains" the motions by switching the waves off: at its bound 4, rejected.
+CandidateFit gauge_gain_at_bound() {
+  CandidateFit fit;
+  fit.effects = {Effect{Cause::WaveGaugeGain, {{"gauge_gain", 3.9999}}}};
+  fit.parameters = {{"gauge_gain", "-", 3.9999, 1e-4}};
+  fit.error_after = {{Mode::Roll, 0.2}, {Mode::Pitch, 0.5}};
+  fit.held_out_error = 0.35;
+  fit.aic = -500.0;
+  fit.at_bound = {{"gauge_gain", 3.9999, 4.0}};
+  fit.evidence = "drop in 5 of 5 repeats; rejected: parameter gauge_gain = 4 at its bound 4";
+  return fit;
+}
+
+// A roll damping of 9e17 N m s/rad that "explains" an over-predicted roll by switching it off:
+// roll NRMSE 6.8 -> 1, the only mode it improves; rejected by rule (e).
+CandidateFit roll_damping_switched_off() {
+  CandidateFit fit;
+  fit.effects = {Effect{Cause::ViscousRollDamping, {{"b44_linear", 9e17}, {"b44_quadratic", 0.0}}}};
+  fit.parameters = {{"b44_linear", "N m s/rad", 9e17, 1e16}, {"b44_quadratic", "N m s^2/rad^2", 0.0, 1e9}};
+  fit.error_after = {{Mode::Roll, 1.0}, {Mode::Pitch, 0.93}};
+  fit.held_out_error = 0.97;
+  fit.aic = -300.0;
+  fit.explains_nothing = {{Mode::Roll, 6.8, 1.0}};
+  fit.evidence = "drop in 5 of 5 repeats; rejected: explains none of the motion it improves (NRMSE >= 0.95: roll 6.8 -> 1)";
+  return fit;
+}
+
 // The spec's example: roll damping found on the plain model, nothing on top of it.
 Diagnosis example_diagnosis() {
   Diagnosis d;
@@ -119,6 +146,35 @@ TEST(DiagnosisJson, CandidatesListEveryFitOfEveryPassWithItsBaseAndSelection) {
   EXPECT_EQ(c[3]["cause"], "heading_offset");
 }
 
+TEST(DiagnosisJson, ACandidateRejectedAtABoundListsTheParameterItsValueAndTheBound) {
+  Diagnosis d = example_diagnosis();
+  d.passes[0].candidates.insert(d.passes[0].candidates.begin(), gauge_gain_at_bound());
+  const nlohmann::json c = to_json(d)["candidates"];
+  EXPECT_EQ(c[0]["cause"], "wave_gauge_gain");
+  EXPECT_EQ(c[0]["significant"], false);
+  ASSERT_EQ(c[0]["at_bound"].size(), 1u);
+  EXPECT_EQ(c[0]["at_bound"][0]["parameter"], "gauge_gain");
+  EXPECT_EQ(c[0]["at_bound"][0]["value"].get<double>(), 3.9999);
+  EXPECT_EQ(c[0]["at_bound"][0]["bound"].get<double>(), 4.0);
+  EXPECT_NE(c[0]["evidence"].get<std::string>().find("at its bound 4"), std::string::npos);
+  EXPECT_TRUE(c[1]["at_bound"].is_array());
+  EXPECT_TRUE(c[1]["at_bound"].empty());  // roll damping: inside its range
+}
+
+TEST(DiagnosisJson, ACandidateThatExplainsNothingItImprovesListsTheModesWithTheirErrors) {
+  Diagnosis d = example_diagnosis();
+  d.passes[0].candidates.insert(d.passes[0].candidates.begin(), roll_damping_switched_off());
+  const nlohmann::json c = to_json(d)["candidates"];
+  EXPECT_EQ(c[0]["significant"], false);
+  EXPECT_TRUE(c[0]["at_bound"].empty());
+  ASSERT_EQ(c[0]["explains_nothing"].size(), 1u);
+  EXPECT_EQ(c[0]["explains_nothing"][0]["mode"], "roll");
+  EXPECT_EQ(c[0]["explains_nothing"][0]["before"].get<double>(), 6.8);
+  EXPECT_EQ(c[0]["explains_nothing"][0]["after"].get<double>(), 1.0);
+  EXPECT_TRUE(c[1]["explains_nothing"].is_array());
+  EXPECT_TRUE(c[1]["explains_nothing"].empty());  // the accepted roll damping: roll 0.61 -> 0.18
+}
+
 TEST(DiagnosisJson, AnUncertaintyThatCannotBeEstimatedIsLeftOut) {
   Diagnosis d = example_diagnosis();
   d.findings.front().parameters[0].uncertainty = std::numeric_limits<double>::quiet_NaN();
@@ -160,6 +216,8 @@ TEST(DiagnosisReport, WritesReadableFilesAndAnExtendedSimulationFileThatLoads) {
   Diagnosis d = example_diagnosis();
   d.extension.push_back(Effect{Cause::HeadingOffset, {{"heading_offset_deg", 5.0}}});
   d.extension.push_back(Effect{Cause::GaugeTimeOffset, {{"time_offset_s", 0.5}}});
+  d.passes[0].candidates.push_back(gauge_gain_at_bound());
+  d.passes[0].candidates.push_back(roll_damping_switched_off());
   const fs::path folder = e.folder / "report";
   const std::vector<fs::path> files = write_report(d, e, ship, folder);
 
@@ -175,6 +233,8 @@ TEST(DiagnosisReport, WritesReadableFilesAndAnExtendedSimulationFileThatLoads) {
   EXPECT_NE(report.find("b44_quadratic = 3e+09 ± 4e+08 N m s^2/rad^2"), std::string::npos) << report;
   EXPECT_NE(report.find("| roll | 0.61 | 0.18 |"), std::string::npos) << report;  // the gain
   EXPECT_NE(report.find("## Candidates, pass 2 (on viscous_roll_damping"), std::string::npos);
+  EXPECT_NE(report.find("| no (gauge_gain at its bound 4) |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| no (explains nothing: roll NRMSE 6.8 -> 1) |"), std::string::npos) << report;
 
   // candidates.csv: one row per candidate and parameter, every row as wide as the header.
   std::ifstream csv(folder / "candidates.csv");
@@ -182,11 +242,19 @@ TEST(DiagnosisReport, WritesReadableFilesAndAnExtendedSimulationFileThatLoads) {
   std::getline(csv, line);
   const auto width = std::count(line.begin(), line.end(), ',');
   int rows = 0;
+  EXPECT_NE(line.find(",at_bound,explains_nothing,"), std::string::npos) << line;
+  bool bound_written = false;  // the gauge gain's row: value, uncertainty, the bound it ended at, no mode of rule (e)
+  int unexplained_rows = 0;    // the switched-off roll damping's rows: no bound, then roll
   while (std::getline(csv, line)) {
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), width) << line;
+    bound_written = bound_written || line.find(",gauge_gain,-,3.9999,0.0001,4,,") != std::string::npos;
+    unexplained_rows += line.find(",viscous_roll_damping,true,false,") != std::string::npos && line.find(",,roll,") != std::string::npos;
     ++rows;
   }
-  EXPECT_EQ(rows, 2 + 1 + 1 + 1);  // roll damping (2 parameters), offset, wake (none), pass 2's offset
+  // roll damping (2 parameters), offset, wake (none), gauge gain, the switched-off roll damping (2), pass 2's offset
+  EXPECT_EQ(rows, 2 + 1 + 1 + 1 + 2 + 1);
+  EXPECT_TRUE(bound_written);
+  EXPECT_EQ(unexplained_rows, 2);
 
   for (const char* name : {"diagnosis_T01.svg", "diagnosis_T01_spectra.svg"}) {
     const std::string svg = read_text(folder / name);
