@@ -27,6 +27,12 @@ double measured_rms(const ForwardModel& model, Mode mode) {
 constexpr double kFactorLimit = 4.0;
 const double kFactorBound = std::log(kFactorLimit);
 
+// BoundedAngle keeps a sensor's misalignment within (-45, 45) deg: value = A tanh(u / A), A = 45.
+// Turned further, a roll sensor reads more pitch than roll: that is a swapped channel, not a
+// misalignment, and an unbounded fit used it to trade roll for pitch (-89.5 deg on the seed-like
+// passing-ship experiment of docs/passing-ship.md).
+constexpr double kAngleLimit = 45.0;
+
 }  // namespace
 
 std::vector<Transform> transforms(Cause cause) {
@@ -38,6 +44,7 @@ std::vector<Transform> transforms(Cause cause) {
     case Cause::InertiaError: return {Transform::BoundedLog, Transform::BoundedLog};
     case Cause::WaveGaugeGain: return {Transform::BoundedLog};
     case Cause::FrequencyDependentHeading: return {Transform::Log};
+    case Cause::SensorMisalignment: return {Transform::BoundedAngle};
     default: return std::vector<Transform>(cause_parameters(cause).size(), Transform::Linear);
   }
 }
@@ -47,6 +54,7 @@ double to_value(Transform t, double u) {
     case Transform::NonNegative: return std::max(u, 0.0);
     case Transform::Log: return std::exp(u);
     case Transform::BoundedLog: return std::exp(kFactorBound * std::tanh(u / kFactorBound));
+    case Transform::BoundedAngle: return kAngleLimit * std::tanh(u / kAngleLimit);
     default: return u;
   }
 }
@@ -56,6 +64,7 @@ double to_fitted(Transform t, double value) {
     case Transform::Log: return std::log(std::max(value, 1e-300));
     case Transform::BoundedLog:
       return kFactorBound * std::atanh(std::clamp(std::log(std::max(value, 1e-300)) / kFactorBound, -0.999999, 0.999999));
+    case Transform::BoundedAngle: return kAngleLimit * std::atanh(std::clamp(value / kAngleLimit, -0.999999, 0.999999));
     case Transform::NonNegative: return std::max(value, 0.0);
     default: return value;
   }
@@ -67,10 +76,18 @@ double slope(Transform t, double u) {
     const double th = std::tanh(u / kFactorBound);
     return to_value(t, u) * (1.0 - th * th);
   }
+  if (t == Transform::BoundedAngle) {
+    const double th = std::tanh(u / kAngleLimit);
+    return 1.0 - th * th;
+  }
   return 1.0;
 }
 
 std::optional<double> bound_reached(Transform t, double value) {
+  if (t == Transform::BoundedAngle) {
+    if (std::abs(value) > kAngleLimit * (1.0 - kBoundMargin)) return std::copysign(kAngleLimit, value);
+    return std::nullopt;
+  }
   if (t != Transform::BoundedLog || !(value > 0.0)) return std::nullopt;
   const double log_value = std::log(value);
   if (log_value > kFactorBound - kBoundMargin) return kFactorLimit;

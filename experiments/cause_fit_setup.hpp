@@ -15,13 +15,16 @@
 //   heading_offset_deg:          u, scale 10 deg
 //   time_offset_s:               u, scale T_p / 20 (T_p the gauge spectrum's peak period)
 //   gm_change_m:                 u, scale 5 % of the stated transverse GM = C44 / (m g)
-//   misalignment_deg:            u, scale 2 deg
+//   misalignment_deg:            45 tanh(u / 45) (within +-45 deg: beyond, a channel is swapped,
+//                                not misaligned), scale 2 deg
 // Parameters whose cost has several minima (heading and time offsets, misalignment, the Kelvin
 // speed) start from the best point of a coarse grid of the first parameter; the others from the
 // neutral value.
 //
-// A fit at a bound: the factors' BoundedLog range (1/4, 4) is the only bound a fit can end at
-// without that being the answer "no effect". A factor is at its bound B when |ln(p / B)| <
+// A fit at a bound: the factors' BoundedLog range (1/4, 4) and the misalignment's BoundedAngle
+// range (-45, 45) deg are the only bounds a fit can end at without that being the answer "no
+// effect". A misalignment is at its bound when |p| > 45 (1 - kBoundMargin) deg (the transform's
+// slope there is 2 % of its value at 0). A factor is at its bound B when |ln(p / B)| <
 // kBoundMargin = 0.01 (within 1 %): there the transform's slope d ln p / du = 1 - tanh^2(u / L)
 // has fallen below 1.5 % of its value at p = 1, so what holds the parameter is the transform, not
 // the data (and the delta-method standard error shrinks by the same factor); the largest factors
@@ -40,8 +43,8 @@
 namespace hydrobem::experiments {
 
 // value = to_value(transform, u): Linear u; NonNegative max(u, 0); Log exp(u); BoundedLog
-// exp(L tanh(u / L)), L = ln 4 (a factor within (1/4, 4)).
-enum class Transform { Linear, NonNegative, Log, BoundedLog };
+// exp(L tanh(u / L)), L = ln 4 (a factor within (1/4, 4)); BoundedAngle 45 tanh(u / 45) (deg).
+enum class Transform { Linear, NonNegative, Log, BoundedLog, BoundedAngle };
 
 // The transform of each of `cause`'s parameters, in cause_parameters(cause)'s order.
 std::vector<Transform> transforms(Cause cause);
@@ -53,7 +56,7 @@ double slope(Transform t, double u);
 // |ln(p / B)| below which a BoundedLog factor p is at its bound B (see above).
 inline constexpr double kBoundMargin = 0.01;
 
-// The bound B (1/4 or 4) that `value` lies at under transform `t`, or nothing (see above).
+// The bound B (1/4 or 4; -45 or 45 deg) that `value` lies at under transform `t`, or nothing (see above).
 std::optional<double> bound_reached(Transform t, double value);
 
 // A fitted parameter at a bound of its range: the fit explained the data only by leaving the

@@ -5,10 +5,11 @@
 #   bash scripts/seed-experiment.sh                 # steps 1-4
 #   bash scripts/seed-experiment.sh --convergence   # and step 5, the seed's Figure 8
 #
-# Runtimes on this 2-core machine (13 Dec 2026): step 1, the 6748-panel tables, 20-25 min of CPU
-# (10-13 min on idle cores, an hour under a load of 15); steps 2-4 with the tables made: wake 40 s,
-# synthesize 2.5 min, replay and spectra 2 min, diagnose 8 min, under a load of 15; step 5: 45 min
-# 45 s wall and 608 s of CPU under a load of 15-20 (about 5-10 min on idle cores).
+# Runtimes on this 2-core machine (13 Dec 2026): step 1, the 6748-panel tables, 26 min wall and
+# about 23 min of CPU under a load of 4-7 (an hour or more under a load of 15); steps 2-4 with the
+# tables made, load 4-7: wake 6 s, synthesize 29 s, replay, spectra and diagnose 3 min (diagnose
+# alone 8-10 min when two builds share the cores); step 5: 45 min 45 s wall and 608 s of CPU under
+# a load of 15-20.
 #
 # 1. tables over the wake's headings  hydrobem solve cases/esso-osaka/wake-headings.toml
 #                                     (6748 panels; skipped when results/esso_osaka_wake.1 is newer

@@ -215,6 +215,19 @@ TEST(BoundReached, FlagsFactorsWithinOnePercentOfAQuarterOrFourOnly) {
   EXPECT_EQ(inertia.front().bound, 0.25);
 }
 
+TEST(BoundReached, KeepsAMisalignmentWithinFortyFiveDegreesAndFlagsItsEdges) {
+  // BoundedAngle: 45 tanh(u / 45) never leaves (-45, 45); at the edge, 45 (1 - 0.01) = 44.55 deg.
+  EXPECT_LT(std::abs(to_value(Transform::BoundedAngle, 1e3)), 45.0 + 1e-12);
+  EXPECT_NEAR(to_value(Transform::BoundedAngle, to_fitted(Transform::BoundedAngle, 10.0)), 10.0, 1e-12);
+  EXPECT_NEAR(slope(Transform::BoundedAngle, 0.0), 1.0, 1e-15);
+  EXPECT_EQ(bound_reached(Transform::BoundedAngle, -44.7), -45.0);
+  EXPECT_EQ(bound_reached(Transform::BoundedAngle, 44.6), 45.0);
+  EXPECT_FALSE(bound_reached(Transform::BoundedAngle, 44.4).has_value());
+  EXPECT_FALSE(bound_reached(Transform::BoundedAngle, -10.0).has_value());
+  ASSERT_EQ(transforms(Cause::SensorMisalignment).size(), 1u);
+  EXPECT_EQ(transforms(Cause::SensorMisalignment).front(), Transform::BoundedAngle);
+}
+
 // The fit of each cause alone on its own forward model's data, 3 % noise: the parameter comes
 // back within these tolerances (the data are exact up to the noise).
 struct InverseCase {
