@@ -77,8 +77,16 @@ double predicted_from_neighbours(const std::vector<double>& omega, const std::ve
   return sum;
 }
 
-// Diagonal spikes: departure of B_ii(w_k) from its prediction by the neighbours (above), as a
-// fraction of max|B_ii|; a spike is a local maximum of that departure above the tolerance.
+// Diagonal spikes: the residual r_k = (B_ii(w_k) - its prediction by the neighbours, above) /
+// max|B_ii|. A spike is a local maximum of |r_k| above the tolerance whose neighbours' residuals
+// alternate: an isolated jump s enters its neighbours' predictions with a positive weight (2/3
+// for the interior cubic, 1/2 to 1 next to the ends), so r_{k+-1} = -(1/2 to 2/3) s, while a smooth
+// curve's residuals, where the steps are too coarse for it, keep their sign or vanish beside the
+// largest one (the foot of a steep rise: -6.8 % with neighbours 0 and -1.3 %). Neighbours count
+// when they have residuals (1 <= j <= n - 2) and alternate when r_j r_k < 0 with |r_j| at least
+// kAlternatingFraction |r_k|.
+constexpr double kAlternatingFraction = 0.25;
+
 std::vector<bool> find_spikes(const std::vector<Eigen::MatrixXd>& damping, const std::vector<double>& omega,
                               double tolerance, std::vector<std::string>& warnings) {
   const std::size_t n = omega.size();
@@ -89,12 +97,21 @@ std::vector<bool> find_spikes(const std::vector<Eigen::MatrixXd>& damping, const
     double peak = 0.0;
     for (double b : diagonal) peak = std::max(peak, std::abs(b));
     if (peak == 0.0) continue;
-    std::vector<double> departures(n, 0.0);
-    for (std::size_t k = 1; k + 1 < n; ++k)
-      departures[k] = std::abs(diagonal[k] - predicted_from_neighbours(omega, diagonal, k)) / peak;
+    std::vector<double> residuals(n, 0.0), departures(n, 0.0);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      residuals[k] = (diagonal[k] - predicted_from_neighbours(omega, diagonal, k)) / peak;
+      departures[k] = std::abs(residuals[k]);
+    }
+    const auto alternates = [&](std::size_t k) {
+      for (std::size_t j : {k - 1, k + 1})
+        if (j >= 1 && j + 1 < n &&
+            !(residuals[j] * residuals[k] < 0.0 && departures[j] >= kAlternatingFraction * departures[k]))
+          return false;
+      return true;
+    };
     for (std::size_t k = 1; k + 1 < n; ++k) {
       const double departure = departures[k];
-      if (departure > tolerance && departure >= departures[k - 1] && departure >= departures[k + 1]) {
+      if (departure > tolerance && departure >= departures[k - 1] && departure >= departures[k + 1] && alternates(k)) {
         flagged[k] = true;
         std::ostringstream w;
         w << mode_name(i, i) << " has a spike at w = " << omega[k] << " rad/s (departs from its neighbours by "

@@ -16,9 +16,10 @@
 //   [1, 8]; 3 when the samples change sign), until it falls to `tail_cutoff` of B_ij(w_N).
 // - B is linear between samples and its transform is exact for that interpolant
 //   (timedomain/oscillatory_integral.hpp), so no frequency step or aliasing enters K.
-// - Irregular-frequency spikes are found on the diagonal (a sample that departs from the cubic
-//   through the samples up to two steps away on each side, a quadratic at the ends, by more than
-//   `spike_tolerance` of max|B_ii|: a smooth but coarsely sampled peak is not a spike); they are
+// - Irregular-frequency spikes are found on the diagonal: a sample that departs from the cubic
+//   through the samples up to two steps away on each side (a quadratic at the ends) by more than
+//   `spike_tolerance` of max|B_ii|, while its neighbours depart the other way, as beside an
+//   isolated jump (a smooth but coarsely sampled peak or rise is not a spike); they are
 //   reported, and replaced by the line through their neighbours across the whole matrix when
 //   `remove_spikes` is set.
 // Warnings are returned as data with the numbers that triggered them.

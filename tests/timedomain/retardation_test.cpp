@@ -98,16 +98,24 @@ TEST(Retardation, FlagsAndRemovesAnIrregularFrequencySpike) {
   EXPECT_NEAR(cleaned.matrix_at(0.5)(2, 2), analytic_kernel(0.5), kTolerance);
 }
 
-// A smooth hump B_33 = (w/w0)^2 exp(1 - (w/w0)^2), w0 = 3 rad/s, sampled every 0.6 rad/s as a
-// coarse WAMIT run would be: the line through the neighbours of its peak misses it by 7.8 % of
-// max|B_33|, the cubic through two neighbours each side by 1.2 %.
-rao::HydroDatabase coarse_hump_table() {
+// Smooth curves sampled as a coarse run would be:
+// - a hump B_33 = (w/w0)^2 exp(1 - (w/w0)^2), w0 = 3 rad/s, every 0.6 rad/s: the line through the
+//   neighbours of its peak misses it by 7.8 % of max|B_33|, the cubic through two neighbours each
+//   side by 1.2 %;
+// - a steep rise B_55 = (w/w0)^4 exp(2 (1 - (w/w0)^2)), w0 = 4.5 rad/s, every 0.94 rad/s (as the
+//   Esso Osaka's B_55): the interpolants miss its foot at 1.88 rad/s by 6.8 %, but the neighbours'
+//   residuals (0 and -1.3 %) do not alternate as beside a jump.
+rao::HydroDatabase coarse_smooth_table() {
   rao::HydroDatabase table;
-  constexpr double kPeakFrequency = 3.0, kStep = 0.6;
+  constexpr double kPeakFrequency = 3.0, kStep = 0.6, kRiseFrequency = 4.5, kRiseStep = 0.94;
   for (int k = 1; k <= 40; ++k) {
     const double w = kStep * k, x = w / kPeakFrequency;
     Eigen::MatrixXd a = Eigen::MatrixXd::Identity(6, 6), b = Eigen::MatrixXd::Zero(6, 6);
     b(2, 2) = x * x * std::exp(1.0 - x * x);
+    // B_55 sampled at 0.94 k rad/s, stored at index k: on a uniform grid the detector's weights
+    // do not depend on the step.
+    const double r = kRiseStep * k / kRiseFrequency;
+    b(4, 4) = r * r * r * r * std::exp(2.0 * (1.0 - r * r));
     table.omega.push_back(w);
     table.added_mass.push_back(a);
     table.damping.push_back(b);
@@ -122,8 +130,8 @@ bool has_spike_warning(const RetardationFunctions& memory) {
   return false;
 }
 
-TEST(Retardation, ACoarselySampledSmoothPeakIsNotASpikeButAnIsolatedJumpThereIs) {
-  rao::HydroDatabase table = coarse_hump_table();
+TEST(Retardation, ACoarselySampledSmoothPeakOrRiseIsNotASpikeButAnIsolatedJumpThereIs) {
+  rao::HydroDatabase table = coarse_smooth_table();
   RetardationOptions options;
   options.memory_duration = 20.0;
   EXPECT_FALSE(has_spike_warning(compute_retardation(table, options)));
