@@ -216,7 +216,7 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
     }
     null_gains[static_cast<std::size_t>(s)] = before > 0.0 ? (before - after) / before : 0.0;
   });
-  fit.at_bound = full.at_bound;
+  fit.at_bound = parameters_at_bound(full.effects);
   fit.explains_nothing = modes_explaining_nothing(base.held_out_modes, fit.error_after);
   const SelectionOutcome outcome = select(base.held_out, out.as_base.held_out, null_gains, fit.at_bound, fit.explains_nothing,
                                           {options.significance, options.minimum_relative_gain, candidates_in_pass});

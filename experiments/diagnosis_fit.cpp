@@ -101,7 +101,6 @@ EffectsFit fit_effects(const ForwardModel& model, const std::vector<int>& runs, 
 
   EffectsFit out;
   out.effects = effects_of(layout, fit.parameters);
-  out.at_bound = parameters_at_bound(out.effects);
   out.converged = fit.converged;
   out.cost = fit.cost;
   for (int r : runs) out.residual_count += static_cast<double>(model.residual_count(r));

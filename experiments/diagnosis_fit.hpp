@@ -26,7 +26,6 @@ namespace hydrobem::experiments {
 struct EffectsFit {
   std::vector<Effect> effects;            // in the order of the causes fitted
   Eigen::VectorXd standard_errors;        // SI, every parameter of every effect in order, inflated
-  std::vector<ParameterAtBound> at_bound; // parameters of `effects` that ended at a bound (cause_fit_setup.hpp)
   double cost = 0.0;                      // sum of squared residuals (sum over runs and modes of NRMSE^2)
   double effective_samples = 0.0;         // n_eff above
   double residual_count = 0.0;            // N

@@ -104,8 +104,6 @@ SelectionOutcome select(const std::vector<double>& base, const std::vector<doubl
   out.floor = rule.minimum_relative_gain;
   for (double g : null_gains) out.floor = std::max(out.floor, 2.0 * g);
   const bool majority = 3 * out.wins > 2 * out.repeats;
-  out.at_bound = at_bound;
-  out.explains_nothing = explains_nothing;
   out.significant = majority && out.t_statistic > out.t_threshold && out.relative_gain > out.floor && at_bound.empty() &&
                     explains_nothing.empty();
   std::ostringstream s;

@@ -19,7 +19,7 @@
 //       of a run, Prichard & Theiler 1994, Phys. Rev. Lett. 73, 951), so that what the fit can
 //       still explain is noise by construction;
 //   (d) no parameter of the fit on all repeats ended at a bound of its range (a factor within
-//       1 % of 1/4 or 4, experiments/cause_fit_setup.hpp): such a fit explains the data only by
+//       1 % of 1/4 or 4, a misalignment within 1 % of 45 deg; experiments/cause_fit_setup.hpp): such a fit explains the data only by
 //       leaving the cause's physical range (a gauge gain of 4 switches the wave response off), so
 //       whatever it gains is not evidence for the cause. The outcome's summary names each such
 //       parameter ("parameter gauge_gain = 3.99 at its bound 4");
@@ -87,8 +87,6 @@ struct SelectionOutcome {
   int wins = 0, repeats = 0;
   double mean_drop = 0.0, t_statistic = 0.0, t_threshold = 0.0;
   double relative_gain = 0.0, floor = 0.0;
-  std::vector<ParameterAtBound> at_bound;        // (d): non-empty rejects the candidate
-  std::vector<UnexplainedMode> explains_nothing;  // (e): non-empty rejects the candidate
   bool significant = false;
   // "drop in 6 of 6 repeats, t = 12.3 > 4.0, gain 38 % > floor 1.0 %", and when (d) or (e)
   // fails "; rejected: parameter gauge_gain = 3.99 at its bound 4" and "; rejected: explains
@@ -97,7 +95,7 @@ struct SelectionOutcome {
 };
 
 // `base` and `extended`: held-out errors per repeat (same length >= 2); `null_gains`: g_s;
-// `at_bound`: the fit's parameters at a bound (EffectsFit::at_bound of the fit on all repeats);
+// `at_bound`: the fit's parameters at a bound (parameters_at_bound of the fit on all repeats);
 // `explains_nothing`: modes_explaining_nothing of the candidate's held-out errors per mode.
 SelectionOutcome select(const std::vector<double>& base, const std::vector<double>& extended,
                         const std::vector<double>& null_gains, const std::vector<ParameterAtBound>& at_bound,

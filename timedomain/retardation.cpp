@@ -97,21 +97,20 @@ std::vector<bool> find_spikes(const std::vector<Eigen::MatrixXd>& damping, const
     double peak = 0.0;
     for (double b : diagonal) peak = std::max(peak, std::abs(b));
     if (peak == 0.0) continue;
-    std::vector<double> residuals(n, 0.0), departures(n, 0.0);
-    for (std::size_t k = 1; k + 1 < n; ++k) {
+    std::vector<double> residuals(n, 0.0);  // r_k; 0 at the ends
+    for (std::size_t k = 1; k + 1 < n; ++k)
       residuals[k] = (diagonal[k] - predicted_from_neighbours(omega, diagonal, k)) / peak;
-      departures[k] = std::abs(residuals[k]);
-    }
     const auto alternates = [&](std::size_t k) {
       for (std::size_t j : {k - 1, k + 1})
         if (j >= 1 && j + 1 < n &&
-            !(residuals[j] * residuals[k] < 0.0 && departures[j] >= kAlternatingFraction * departures[k]))
+            !(residuals[j] * residuals[k] < 0.0 && std::abs(residuals[j]) >= kAlternatingFraction * std::abs(residuals[k])))
           return false;
       return true;
     };
     for (std::size_t k = 1; k + 1 < n; ++k) {
-      const double departure = departures[k];
-      if (departure > tolerance && departure >= departures[k - 1] && departure >= departures[k + 1] && alternates(k)) {
+      const double departure = std::abs(residuals[k]);
+      if (departure > tolerance && departure >= std::abs(residuals[k - 1]) && departure >= std::abs(residuals[k + 1]) &&
+          alternates(k)) {
         flagged[k] = true;
         std::ostringstream w;
         w << mode_name(i, i) << " has a spike at w = " << omega[k] << " rad/s (departs from its neighbours by "

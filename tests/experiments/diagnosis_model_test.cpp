@@ -153,8 +153,7 @@ TEST(Selection, RejectsAClearGainWhoseFitEndedAtABoundAndSaysWhich) {
   EXPECT_FALSE(rejected.significant) << rejected.summary;
   EXPECT_GT(rejected.t_statistic, rejected.t_threshold);  // (a)-(c) alone would accept it
   EXPECT_NE(rejected.summary.find("rejected: parameter gauge_gain = 4 at its bound 4"), std::string::npos) << rejected.summary;
-  ASSERT_EQ(rejected.at_bound.size(), 1u);
-  EXPECT_EQ(rejected.at_bound.front().bound, 4.0);
+  EXPECT_EQ(at_bound.front().bound, 4.0);
 }
 
 // Rule (e), with the held-out NRMSE per mode of the 8 m/s wake case (docs/diagnosis.md, sec. 4):
