@@ -42,7 +42,9 @@ std::string run_hydrobem(const std::string& arguments) {
 class SyntheticExperiment : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = std::filesystem::temp_directory_path() / "hydrobem_experiments_commands";
+    // One folder per test: CTest runs this fixture's tests in parallel processes.
+    root_ = std::filesystem::temp_directory_path() /
+            ("hydrobem_experiments_commands_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_ / "decay");
     std::filesystem::create_directories(root_ / "runs");

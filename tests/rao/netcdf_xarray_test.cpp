@@ -33,7 +33,9 @@ nlohmann::json hemisphere_read_like_bemio(HydroDatabase& db) {
   const fs::path data = fs::path(HYDROBEM_TEST_DATA);
   db = read_wamit_tables(data / "wamit/01_hemisphere_R1_deep_quarter/sphere",
                          {1025.0, 9.80665, 1.0});
-  const fs::path file = fs::temp_directory_path() / "hydrobem_netcdf_xarray_sphere.nc";
+  // One file per test: CTest runs the tests of this file in parallel processes.
+  const fs::path file = fs::temp_directory_path() /
+                        ("hydrobem_netcdf_xarray_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()) + ".nc");
   write_netcdf(db, file);
   const std::string out =
       test_python::run(data.parent_path() / "rao" / "read_like_bemio.py", file.string());
