@@ -1,9 +1,9 @@
 // `hydrobem diagnose EXPERIMENT/ [--json REPORT.json] [--report DIR] [--causes a,b,...]
 // [--max-causes N] [--tables PREFIX] [--gauge NAME] [--heading DEG] [--quiet]`: what the plain
 // model gets wrong on an experiment's repeats, the cause that explains it, the extended model and
-// the gain (experiments/diagnosis.hpp). Prints a short summary; --json writes the spec's report
+// the gain (diagnosis/diagnosis.hpp). Prints a short summary; --json writes the spec's report
 // (spec/measured-data.md; "-" prints it on stdout instead), --report writes the report folder
-// (experiments/diagnosis_report.hpp: report.md, candidates.csv, plots, the extended model).
+// (diagnosis/report.hpp: report.md, candidates.csv, plots, the extended model).
 //
 //   hydrobem diagnose my-experiment/ --json diagnosis.json --report my-experiment/diagnosis
 #include <iostream>
@@ -16,7 +16,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/text_reader.hpp"
-#include "experiments/diagnosis_report.hpp"
+#include "diagnosis/report.hpp"
 
 namespace hydrobem::app {
 namespace {
@@ -33,13 +33,13 @@ struct DiagnoseArguments {
   bool quiet = false;
 };
 
-std::vector<experiments::Cause> parse_causes(const std::string& list) {
-  std::vector<experiments::Cause> causes;
+std::vector<diagnosis::Cause> parse_causes(const std::string& list) {
+  std::vector<diagnosis::Cause> causes;
   for (const std::string_view field : split_on(list, ',')) {
     const std::string name(trim(field));
     if (name.empty()) continue;
     try {
-      causes.push_back(experiments::cause_from_string(name));
+      causes.push_back(diagnosis::cause_from_string(name));
     } catch (const InputError& error) {
       throw InputError("", 0, "--causes", error.message());
     }
@@ -48,20 +48,20 @@ std::vector<experiments::Cause> parse_causes(const std::string& list) {
   return causes;
 }
 
-std::string errors_text(const experiments::ModeErrors& errors) {
+std::string errors_text(const diagnosis::ModeErrors& errors) {
   std::ostringstream s;
   s.precision(3);
   for (const auto& [mode, value] : errors) s << "  " << experiments::to_string(mode) << " " << value;
   return s.str();
 }
 
-void print_summary(const experiments::Diagnosis& d) {
+void print_summary(const diagnosis::Diagnosis& d) {
   std::cout.precision(3);
   std::cout << "baseline " << d.metric << ":" << errors_text(d.baseline) << "\n";
-  std::cout << "cause: " << experiments::to_string(d.cause) << "\n";
-  for (const experiments::CandidateFit& f : d.findings) {
-    std::cout << "finding " << experiments::to_string(f.effects.back().cause) << ":";
-    for (const experiments::FittedParameter& p : f.parameters)
+  std::cout << "cause: " << diagnosis::to_string(d.cause) << "\n";
+  for (const diagnosis::CandidateFit& f : d.findings) {
+    std::cout << "finding " << diagnosis::to_string(f.effects.back().cause) << ":";
+    for (const diagnosis::FittedParameter& p : f.parameters)
       std::cout << "  " << p.name << " = " << p.value << " +- " << p.uncertainty << " " << p.unit;
     std::cout << "\n  held-out " << d.metric << ":" << errors_text(f.error_after) << "\n  " << f.evidence << "\n";
   }
@@ -78,7 +78,7 @@ void print_summary(const experiments::Diagnosis& d) {
 }
 
 void run_diagnose(const DiagnoseArguments& args) {
-  experiments::DiagnosisOptions options;
+  diagnosis::DiagnosisOptions options;
   if (!args.causes.empty()) options.candidates = parse_causes(args.causes);
   if (args.max_causes) options.max_causes = *args.max_causes;
   if (!args.gauge.empty()) options.gauge = args.gauge;
@@ -93,8 +93,8 @@ void run_diagnose(const DiagnoseArguments& args) {
   const bool to_stdout = args.json == "-";
   std::optional<Progress> progress;
   const bool show = progress_wanted(args.quiet || to_stdout);
-  const experiments::Diagnosis diagnosis =
-      experiments::diagnose(experiment, ship, options, [&](int done, int total, const std::string&) {
+  const diagnosis::Diagnosis diagnosis =
+      diagnosis::diagnose(experiment, ship, options, [&](int done, int total, const std::string&) {
         if (!progress) progress.emplace("diagnosis step", static_cast<std::size_t>(total), show);
         progress->update(static_cast<std::size_t>(done));
       });
@@ -102,8 +102,8 @@ void run_diagnose(const DiagnoseArguments& args) {
   for (const auto& w : diagnosis.warnings) print_warning(w);
 
   std::vector<std::filesystem::path> files;
-  if (!args.report.empty()) files = experiments::write_report(diagnosis, experiment, ship, args.report, options);
-  const nlohmann::json report = experiments::to_json(diagnosis);
+  if (!args.report.empty()) files = diagnosis::write_report(diagnosis, experiment, ship, args.report, options);
+  const nlohmann::json report = diagnosis::to_json(diagnosis);
   if (to_stdout) {
     print_json(report);
     return;

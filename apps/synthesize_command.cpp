@@ -1,6 +1,6 @@
 // `hydrobem synthesize SPEC.toml [-o FOLDER] [--json] [--quiet]`: writes a synthetic experiment
 // folder (spec/measured-data.md) from the synthesis file's model, waves, hidden effects and noise
-// (experiments/synthesize.hpp; the file's keys are described in experiments/synthesis_file.cpp).
+// (diagnosis/synthesize.hpp; the file's keys are described in diagnosis/synthesis_file.cpp).
 // Ask "could our gauges even detect this effect?" by synthesizing it and running `hydrobem
 // diagnose` on the folder.
 //
@@ -12,7 +12,7 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
-#include "experiments/synthesize.hpp"
+#include "diagnosis/synthesize.hpp"
 
 namespace hydrobem::app {
 namespace {
@@ -25,18 +25,18 @@ struct SynthesizeArguments {
 };
 
 void run_synthesize(const SynthesizeArguments& args) {
-  experiments::SynthesisFile file = experiments::read_synthesis_file(args.spec);
+  diagnosis::SynthesisFile file = diagnosis::read_synthesis_file(args.spec);
   if (!args.output.empty()) file.output_folder = std::filesystem::absolute(args.output);
   std::vector<std::string> warnings;
-  experiments::synthesize_experiment(file, &warnings);
+  diagnosis::synthesize_experiment(file, &warnings);
   for (const std::string& w : warnings) print_warning(w);
-  const experiments::SynthesisSpec& spec = file.spec;
+  const diagnosis::SynthesisSpec& spec = file.spec;
   if (args.json) {
     nlohmann::json hidden = nlohmann::json::array();
-    for (const experiments::Effect& e : spec.hidden) hidden.push_back({{"cause", experiments::to_string(e.cause)}, {"parameters", e.parameters}});
+    for (const diagnosis::Effect& e : spec.hidden) hidden.push_back({{"cause", diagnosis::to_string(e.cause)}, {"parameters", e.parameters}});
     print_json({{"folder", file.output_folder.string()},
                 {"name", spec.name},
-                {"waves", experiments::to_string(spec.waves.kind)},
+                {"waves", diagnosis::to_string(spec.waves.kind)},
                 {"runs", spec.repeats},
                 {"duration_s", spec.duration},
                 {"sample_rate_hz", spec.sample_rate},
@@ -46,10 +46,10 @@ void run_synthesize(const SynthesizeArguments& args) {
     return;
   }
   if (args.quiet) return;
-  std::cout << "wrote " << spec.repeats << " runs of " << spec.duration << " s (" << experiments::to_string(spec.waves.kind) << ")"
+  std::cout << "wrote " << spec.repeats << " runs of " << spec.duration << " s (" << diagnosis::to_string(spec.waves.kind) << ")"
             << (spec.decay_tests ? " and the roll and pitch decay tests" : "") << " into " << file.output_folder.string() << "\n";
-  for (const experiments::Effect& e : spec.hidden) {
-    std::cout << "  hidden: " << experiments::to_string(e.cause);
+  for (const diagnosis::Effect& e : spec.hidden) {
+    std::cout << "  hidden: " << diagnosis::to_string(e.cause);
     for (const auto& [name, value] : e.parameters) std::cout << " " << name << " = " << value;
     std::cout << "\n";
   }

@@ -14,14 +14,14 @@
 
 #include <filesystem>
 
-#include "experiments/diagnosis.hpp"
-#include "experiments/synthesize.hpp"
-#include "tests/experiments/fpso_experiment.hpp"
+#include "diagnosis/diagnosis.hpp"
+#include "diagnosis/synthesize.hpp"
+#include "tests/diagnosis/fpso_synthetic_experiment.hpp"
 
 namespace {
 
 using namespace hydrobem;
-using namespace hydrobem::experiments;
+using namespace hydrobem::diagnosis;
 namespace fs = std::filesystem;
 
 // The repository root is two levels above this file.

@@ -1,0 +1,121 @@
+#include "diagnosis/fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace hydrobem::diagnosis {
+namespace {
+
+struct Layout {
+  std::vector<Cause> causes;
+  std::vector<Eigen::Index> offsets;
+  Eigen::Index size = 0;
+};
+
+Layout layout_of(const std::vector<Effect>& effects) {
+  Layout l;
+  for (const Effect& e : effects) {
+    l.causes.push_back(e.cause);
+    l.offsets.push_back(l.size);
+    l.size += static_cast<Eigen::Index>(cause_parameters(e.cause).size());
+  }
+  return l;
+}
+
+std::vector<Effect> effects_of(const Layout& l, const Eigen::VectorXd& u) {
+  std::vector<Effect> effects;
+  for (std::size_t i = 0; i < l.causes.size(); ++i) {
+    const auto count = static_cast<Eigen::Index>(cause_parameters(l.causes[i]).size());
+    effects.push_back(effect_from_fitted(l.causes[i], u.segment(l.offsets[i], count)));
+  }
+  return effects;
+}
+
+Eigen::VectorXd all_residuals(const ForwardModel& model, const std::vector<int>& runs, const std::vector<Effect>& effects) {
+  Eigen::Index total = 0;
+  for (int r : runs) total += model.residual_count(r);
+  Eigen::VectorXd out(total);
+  Eigen::Index offset = 0;
+  for (int r : runs) {
+    model.residuals(r, effects, out, offset);
+    offset += model.residual_count(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+double effects_cost(const ForwardModel& model, const std::vector<int>& runs, const std::vector<Effect>& effects) {
+  return all_residuals(model, runs, effects).squaredNorm();
+}
+
+double effective_samples(const ForwardModel& model, const std::vector<int>& runs, const std::vector<Effect>& effects) {
+  double total = 0.0;
+  for (int r : runs) {
+    Eigen::VectorXd residual(model.residual_count(r));
+    model.residuals(r, effects, residual, 0);
+    const auto n = static_cast<Eigen::Index>(model.samples_used(r));
+    for (std::size_t j = 0; j < model.modes().size(); ++j) {
+      const ComplexVector bins = real_fft(residual.segment(static_cast<Eigen::Index>(j) * n, n), n);
+      double sum = 0.0, sum_square = 0.0;
+      for (std::size_t k = 1; k < bins.size(); ++k) {
+        const double p = std::norm(bins[k]);
+        sum += p, sum_square += p * p;
+      }
+      total += sum_square > 0.0 ? std::min(2.0 * sum * sum / sum_square, static_cast<double>(n)) : static_cast<double>(n);
+    }
+  }
+  return total;
+}
+
+EffectsFit fit_effects(const ForwardModel& model, const std::vector<int>& runs, const std::vector<Effect>& start, bool grid_start,
+                       FitOutput output) {
+  HYDROBEM_VERIFY(!start.empty(), "no effect to fit");
+  const Layout layout = layout_of(start);
+  Eigen::VectorXd u(layout.size), scale(layout.size);
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const Eigen::VectorXd ui = fitted_from_effect(start[i]);
+    u.segment(layout.offsets[i], ui.size()) = ui;
+    scale.segment(layout.offsets[i], ui.size()) = cause_fit_setup(start[i].cause, model).scale;
+  }
+  const ResidualFunction residuals = [&](const Eigen::VectorXd& p) { return all_residuals(model, runs, effects_of(layout, p)); };
+  if (grid_start) {
+    const CauseFitSetup setup = cause_fit_setup(start.back().cause, model);
+    const Eigen::Index first = layout.offsets.back();
+    double best = residuals(u).squaredNorm();
+    Eigen::VectorXd trial = u;
+    for (double g : setup.grid) {
+      trial[first] = g;
+      const double cost = residuals(trial).squaredNorm();
+      if (cost < best) best = cost, u[first] = g;
+    }
+  }
+  NonlinearFitOptions options;
+  options.max_iterations = 40;
+  options.tolerance = 1e-7;
+  options.difference_step = 1e-4;
+  options.covariance = output == FitOutput::WithUncertainty;
+  const LeastSquaresFit fit = fit_nonlinear_least_squares(residuals, u, scale, options);
+
+  EffectsFit out;
+  out.effects = effects_of(layout, fit.parameters);
+  out.converged = fit.converged;
+  out.cost = fit.cost;
+  for (int r : runs) out.residual_count += static_cast<double>(model.residual_count(r));
+  if (output == FitOutput::ParametersOnly) return out;
+  out.effective_samples = effective_samples(model, runs, out.effects);
+  const double inflation = std::sqrt(out.residual_count / std::max(out.effective_samples, 1.0));
+  out.standard_errors.resize(layout.size);
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const std::vector<Transform> t = transforms(layout.causes[i]);
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      const Eigen::Index at = layout.offsets[i] + static_cast<Eigen::Index>(j);
+      out.standard_errors[at] = inflation * fit.standard_errors[at] * slope(t[j], fit.parameters[at]);
+    }
+  }
+  return out;
+}
+
+}  // namespace hydrobem::diagnosis
