@@ -58,11 +58,16 @@ std::string errors_text(const diagnosis::ModeErrors& errors) {
 void print_summary(const diagnosis::Diagnosis& d) {
   std::cout.precision(3);
   std::cout << "baseline " << d.metric << ":" << errors_text(d.baseline) << "\n";
+  std::cout << "noise floor:" << errors_text(d.noise_floor) << "\n";
   std::cout << "cause: " << diagnosis::to_string(d.cause) << "\n";
+  if (!d.alternatives.empty()) {
+    std::cout << "not distinguishable from it:";
+    for (diagnosis::Cause c : d.alternatives) std::cout << " " << diagnosis::to_string(c);
+    std::cout << "\n";
+  }
   for (const diagnosis::CandidateFit& f : d.findings) {
     std::cout << "finding " << diagnosis::to_string(f.effects.back().cause) << ":";
-    for (const diagnosis::FittedParameter& p : f.parameters)
-      std::cout << "  " << p.name << " = " << p.value << " +- " << p.uncertainty << " " << p.unit;
+    for (const diagnosis::FittedParameter& p : f.parameters) std::cout << "  " << diagnosis::parameter_text(p);
     std::cout << "\n  held-out " << d.metric << ":" << errors_text(f.error_after) << "\n  " << f.evidence << "\n";
   }
   if (d.findings.empty()) {

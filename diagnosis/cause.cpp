@@ -30,7 +30,12 @@ const std::vector<CauseEntry>& entries() {
       {Cause::GmError, "gm_error", {{"gm_change_m", "m", 0.0}}},
       {Cause::HorizontalRestoring, "horizontal_restoring",
        {{"c11_n_per_m", "N/m", 0.0}, {"c22_n_per_m", "N/m", 0.0}, {"c66_n_m_per_rad", "N m/rad", 0.0}}},
-      {Cause::SensorMisalignment, "sensor_misalignment", {{"misalignment_deg", "deg", 0.0}}},
+      {Cause::SensorMisalignment, "sensor_misalignment",
+       {{"misalignment_deg", "deg", 0.0},
+        {"roll_from_pitch", "-", 0.0},
+        {"pitch_from_roll", "-", 0.0},
+        {"surge_from_sway", "-", 0.0},
+        {"sway_from_surge", "-", 0.0}}},
       {Cause::WaveGaugeGain, "wave_gauge_gain", {{"gauge_gain", "-", 1.0}}},
   };
   return table;
@@ -166,12 +171,18 @@ void apply_to_sensors(Eigen::MatrixXd& motions, const std::vector<Effect>& effec
     if (e.cause != Cause::SensorMisalignment) continue;
     const double a = e.parameter("misalignment_deg") * std::numbers::pi / 180.0;
     const double c = std::cos(a), s = std::sin(a);
-    // The sensor's axes turned by a about z: a vector (u, v) of the ship's axes reads
-    // (c u + s v, -s u + c v) in the sensor's.
-    for (const std::array<int, 2> pair : {std::array<int, 2>{0, 1}, std::array<int, 2>{3, 4}}) {
-      const Eigen::VectorXd u = motions.col(pair[0]), v = motions.col(pair[1]);
-      motions.col(pair[0]) = c * u + s * v;
-      motions.col(pair[1]) = -s * u + c * v;
+    // Per pair (p, q): the sensor's axes turned by a about z, so a vector (u, v) of the ship's axes
+    // reads (c u + s v, -s u + c v) in the sensor's; then each channel also reads the stated
+    // fraction of the other (non-orthogonal axes): p_m = p_r + f_pq q_r, q_m = q_r + f_qp p_r.
+    struct Pair {
+      int p, q;
+      const char *p_from_q, *q_from_p;
+    };
+    for (const Pair pair : {Pair{0, 1, "surge_from_sway", "sway_from_surge"}, Pair{3, 4, "roll_from_pitch", "pitch_from_roll"}}) {
+      const Eigen::VectorXd u = motions.col(pair.p), v = motions.col(pair.q);
+      const Eigen::VectorXd ur = c * u + s * v, vr = -s * u + c * v;
+      motions.col(pair.p) = ur + e.parameter(pair.p_from_q) * vr;
+      motions.col(pair.q) = vr + e.parameter(pair.q_from_p) * ur;
     }
   }
 }

@@ -38,7 +38,15 @@
 //                               this angle (counter-clockwise seen from above), so each measured
 //                               horizontal pair mixes: roll_m = cos a roll + sin a pitch,
 //                               pitch_m = -sin a roll + cos a pitch, and the same for
-//                               (surge, sway); heave and yaw are unchanged
+//                               (surge, sway); heave and yaw are unchanged. Then the axes' own
+//                               misalignment, a small matrix per triad: roll_from_pitch,
+//                               pitch_from_roll, surge_from_sway, sway_from_surge (-), the
+//                               fraction of the other channel of its pair that a channel also
+//                               reads (a tilted sensor axis: roll_from_pitch = 0.15 reads 15 % of
+//                               the pitch in roll, pitch unaffected). A rotation is the
+//                               antisymmetric part of that matrix (f_pq = -f_qp = sin a, to first
+//                               order), so the diagnosis fits the four fractions and holds the
+//                               angle at 0 (diagnosis/cause_fit_setup.hpp)
 //   wave_gauge_gain             gauge_gain (-): the gauge reads this times the true elevation
 //                               (a calibration error; an extra cause, not in the spec's list)
 //

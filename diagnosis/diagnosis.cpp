@@ -148,9 +148,39 @@ struct BaseModel {
   std::vector<Effect> all;
   std::vector<std::vector<Effect>> folds;
   std::vector<double> held_out;
+  std::vector<std::vector<double>> held_out_by_mode;  // repeats x measured modes
   ModeErrors held_out_modes;
   double cost = 0.0;
 };
+
+// `effects` refitted on all repeats (starting from their values) and on each leave-one-out set
+// (from `fold_starts`), with their held-out errors: the model of a pass, or one revisited.
+BaseModel refitted(const ForwardModel& model, const std::vector<Effect>& effects,
+                   const std::vector<std::vector<Effect>>& fold_starts) {
+  const int n = model.runs();
+  BaseModel out;
+  out.folds.assign(static_cast<std::size_t>(n), {});
+  out.held_out.assign(static_cast<std::size_t>(n), 0.0);
+  out.held_out_by_mode.assign(static_cast<std::size_t>(n), std::vector<double>(model.modes().size(), 0.0));
+  if (effects.empty()) {
+    for (int i = 0; i < n; ++i)
+      out.held_out[static_cast<std::size_t>(i)] = run_score(model, i, {}, &out.held_out_by_mode[static_cast<std::size_t>(i)]);
+  } else {
+    const EffectsFit full = fit_effects(model, all_runs(n), effects, false, FitOutput::ParametersOnly);
+    out.all = full.effects;
+    out.cost = full.cost;
+    parallel_for(n, [&](int i) {
+      const auto f = static_cast<std::size_t>(i);
+      out.folds[f] = fit_effects(model, all_but(n, i), fold_starts[f], false, FitOutput::ParametersOnly).effects;
+      out.held_out[f] = run_score(model, i, out.folds[f], &out.held_out_by_mode[f]);
+    });
+  }
+  std::vector<double> sum(model.modes().size(), 0.0);
+  for (const std::vector<double>& r : out.held_out_by_mode)
+    for (std::size_t j = 0; j < sum.size(); ++j) sum[j] += r[j];
+  out.held_out_modes = mode_map(model, sum, n);
+  return out;
+}
 
 struct Evaluated {
   CandidateFit fit;
@@ -159,8 +189,10 @@ struct Evaluated {
 
 // `surrogates`: the measurements of the null experiments (surrogate_measurement), drawn beforehand
 // in the candidates' order so that the outcome does not depend on which candidate runs first.
+// `floors`: the measured modes' noise floors (mean over the repeats), for rule (f).
 Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseModel& base, const DiagnosisOptions& options,
-                             int candidates_in_pass, const std::vector<std::vector<Eigen::MatrixXd>>& surrogates) {
+                             int candidates_in_pass, const std::vector<std::vector<Eigen::MatrixXd>>& surrogates,
+                             const std::vector<double>& floors) {
   const int n = model.runs();
   const std::vector<int> everything = all_runs(n);
   std::vector<Effect> start = base.all;
@@ -172,12 +204,15 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
   fit.effects = full.effects;
   const std::vector<CauseParameter>& list = cause_parameters(cause);
   const Eigen::Index first = full.standard_errors.size() - static_cast<Eigen::Index>(list.size());
+  const std::vector<bool> free = cause_fit_setup(cause, model).fitted;  // the parameters held are not reported
   for (std::size_t j = 0; j < list.size(); ++j)
-    fit.parameters.push_back({list[j].name, list[j].unit, full.effects.back().parameter(list[j].name),
-                              full.standard_errors[first + static_cast<Eigen::Index>(j)]});
+    if (free[j])
+      fit.parameters.push_back({list[j].name, list[j].unit, full.effects.back().parameter(list[j].name),
+                                full.standard_errors[first + static_cast<Eigen::Index>(j)]});
   // AIC = n_eff ln RSS + 2 p, relative to the model extended (Akaike 1974, IEEE Trans. Autom.
   // Control 19, 716-723; n_eff the effective sample count of diagnosis_fit.hpp for correlated residuals).
-  fit.aic = full.effective_samples * std::log(full.cost / std::max(base.cost, 1e-300)) + 2.0 * static_cast<double>(list.size());
+  fit.aic = full.effective_samples * std::log(full.cost / std::max(base.cost, 1e-300)) +
+            2.0 * static_cast<double>(std::count(free.begin(), free.end(), true));
 
   // Leave one repeat out.
   out.as_base.all = full.effects;
@@ -200,6 +235,8 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
     out.as_base.held_out.push_back(held_out[f]);
     for (std::size_t j = 0; j < mode_sum.size(); ++j) mode_sum[j] += fold_modes[f][j];
   }
+  out.as_base.held_out_by_mode = fold_modes;
+  fit.held_out_by_repeat = held_out;
   fit.error_after = mode_map(model, mode_sum, n);
   fit.held_out_error = mean(out.as_base.held_out);
   out.as_base.held_out_modes = fit.error_after;
@@ -218,8 +255,10 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
   });
   fit.at_bound = parameters_at_bound(full.effects);
   fit.explains_nothing = modes_explaining_nothing(base.held_out_modes, fit.error_after);
-  const SelectionOutcome outcome = select(base.held_out, out.as_base.held_out, null_gains, fit.at_bound, fit.explains_nothing,
-                                          {options.significance, options.minimum_relative_gain, candidates_in_pass});
+  const SelectionRule rule{options.significance, options.minimum_relative_gain, candidates_in_pass};
+  fit.worsened = modes_made_worse(base.held_out_by_mode, fold_modes, model.modes(), floors, t_threshold(rule, n));
+  const SelectionOutcome outcome =
+      select(base.held_out, out.as_base.held_out, null_gains, fit.at_bound, fit.explains_nothing, rule, fit.worsened);
   fit.significant = outcome.significant;
 
   std::ostringstream e;
@@ -230,6 +269,86 @@ Evaluated evaluate_candidate(const ForwardModel& model, Cause cause, const BaseM
   if (!full.converged) e << "; the fit did not converge";
   fit.evidence = e.str();
   return out;
+}
+
+// Step 4 of diagnosis.hpp: each finding of the final model `base` tested against the model
+// refitted without it; the least supported one that the held-out repeats do not need is dropped,
+// and the rest tested again, until every finding left is needed.
+void revisit(const ForwardModel& model, const DiagnosisOptions& options, BaseModel& base, Diagnosis& diagnosis) {
+  if (base.all.size() < 2) return;
+  const int n = model.runs();
+  std::vector<Revisit> dropped;
+  while (base.all.size() >= 2) {
+    std::optional<std::size_t> weakest;
+    double weakest_t = std::numeric_limits<double>::infinity();
+    BaseModel weakest_model;
+    std::vector<Revisit> round;
+    for (std::size_t i = 0; i < base.all.size(); ++i) {
+      std::vector<Effect> without = base.all;
+      without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+      std::vector<std::vector<Effect>> fold_starts = base.folds;
+      for (std::vector<Effect>& f : fold_starts) f.erase(f.begin() + static_cast<std::ptrdiff_t>(i));
+      BaseModel reduced = refitted(model, without, fold_starts);
+      const SelectionOutcome needed = select(reduced.held_out, base.held_out, {}, {}, {},
+                                             {options.significance, options.minimum_relative_gain, static_cast<int>(base.all.size())});
+      Revisit r;
+      r.cause = base.all[i].cause;
+      r.kept = needed.significant;
+      r.evidence = "without it: held-out " + fixed(mean(base.held_out)) + " -> " + fixed(mean(reduced.held_out)) + "; " + needed.summary;
+      round.push_back(r);
+      if (!needed.significant && needed.t_statistic < weakest_t) weakest = i, weakest_t = needed.t_statistic, weakest_model = std::move(reduced);
+    }
+    if (!weakest) {
+      diagnosis.revisits = round;
+      break;
+    }
+    round[*weakest].kept = false;
+    dropped.push_back(round[*weakest]);
+    const Cause gone = base.all[*weakest].cause;
+    diagnosis.findings.erase(std::remove_if(diagnosis.findings.begin(), diagnosis.findings.end(),
+                                            [&](const CandidateFit& f) { return f.effects.back().cause == gone; }),
+                             diagnosis.findings.end());
+    base = std::move(weakest_model);
+    diagnosis.revisits = round;
+  }
+  // The dropped ones first, in the order dropped, then the last round's kept ones.
+  std::vector<Revisit> all = dropped;
+  for (const Revisit& r : diagnosis.revisits)
+    if (r.kept) all.push_back(r);
+  if (base.all.size() == 1 && !dropped.empty()) all.push_back({base.all.front().cause, true, "the one finding left"});
+  diagnosis.revisits = all;
+}
+
+// `cause`: of the findings kept, the one best supported alone (lowest held-out error as a single
+// cause in the first pass); `alternatives`: the first pass's significant candidates whose held-out
+// errors the repeats cannot tell from its (paired one-sided t of their excess below (b)'s threshold).
+void name_the_cause(const ForwardModel& model, const DiagnosisOptions& options, Diagnosis& diagnosis) {
+  if (diagnosis.findings.empty() || diagnosis.passes.empty()) return;
+  const std::vector<CandidateFit>& single = diagnosis.passes.front().candidates;
+  auto alone = [&](Cause c) -> const CandidateFit* {
+    for (const CandidateFit& f : single)
+      if (f.applicable && f.effects.back().cause == c) return &f;
+    return nullptr;
+  };
+  const CandidateFit* best = nullptr;
+  for (const CandidateFit& finding : diagnosis.findings) {
+    const CandidateFit* a = alone(finding.effects.back().cause);
+    if (a && (!best || a->held_out_error < best->held_out_error)) best = a;
+  }
+  diagnosis.cause = best ? best->effects.back().cause : diagnosis.findings.front().effects.back().cause;
+  if (!best) return;
+  const int n = model.runs();
+  const SelectionRule rule{options.significance, options.minimum_relative_gain, static_cast<int>(single.size())};
+  for (const CandidateFit& other : single) {
+    if (!other.applicable || !other.significant || other.effects.back().cause == diagnosis.cause) continue;
+    if (other.held_out_by_repeat.size() != best->held_out_by_repeat.size()) continue;
+    double mean_excess = 0.0, variance = 0.0;
+    for (int i = 0; i < n; ++i) mean_excess += (other.held_out_by_repeat[i] - best->held_out_by_repeat[i]) / n;
+    for (int i = 0; i < n; ++i) variance += std::pow(other.held_out_by_repeat[i] - best->held_out_by_repeat[i] - mean_excess, 2) / (n - 1.0);
+    const double se = std::sqrt(variance / n);
+    const double t = se > 0.0 ? mean_excess / se : (mean_excess > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
+    if (t < t_threshold(rule, n)) diagnosis.alternatives.push_back(other.effects.back().cause);
+  }
 }
 
 }  // namespace
@@ -256,16 +375,17 @@ Diagnosis diagnose(const Experiment& experiment, const ShipModel& ship, const Di
   const int n = model.runs();
   Diagnosis diagnosis;
   diagnosis.skipped_start = forward.misfit.skip_start;
+  diagnosis.warnings = model.notes();
 
   // Baseline: the stated model on every repeat (nothing fitted, so every repeat is held out).
-  BaseModel base;
-  std::vector<double> mode_sum(model.modes().size(), 0.0);
-  for (int r = 0; r < n; ++r) {
-    base.held_out.push_back(run_score(model, r, {}, &mode_sum));
-    base.cost += std::pow(base.held_out.back(), 2) * static_cast<double>(model.modes().size());
-  }
-  base.folds.assign(static_cast<std::size_t>(n), {});
-  diagnosis.baseline = base.held_out_modes = mode_map(model, mode_sum, n);
+  BaseModel base = refitted(model, {}, {});
+  for (double e : base.held_out) base.cost += e * e * static_cast<double>(model.modes().size());
+  diagnosis.baseline = base.held_out_modes;
+  // The noise floors per mode, mean over the repeats (rule (f) and the report).
+  std::vector<double> floors(model.modes().size(), 0.0);
+  for (int r = 0; r < n; ++r)
+    for (std::size_t j = 0; j < floors.size(); ++j) floors[j] += model.noise_floor(r)[j] / n;
+  for (std::size_t j = 0; j < floors.size(); ++j) diagnosis.noise_floor[model.modes()[j]] = floors[j];
   if (n < 2) {
     diagnosis.warnings.push_back("one repeat only: no held-out evidence, no cause can be named");
     return diagnosis;
@@ -308,7 +428,7 @@ Diagnosis diagnose(const Experiment& experiment, const ShipModel& ship, const Di
     evaluated.resize(tried.size());
     parallel_for(static_cast<int>(tried.size()), [&](int i) {
       const auto c = static_cast<std::size_t>(i);
-      evaluated[c] = evaluate_candidate(model, tried[c], base, options, static_cast<int>(tried.size()), surrogates[c]);
+      evaluated[c] = evaluate_candidate(model, tried[c], base, options, static_cast<int>(tried.size()), surrogates[c], floors);
 #pragma omp critical(hydrobem_diagnosis_progress)
       {
         ++done;
@@ -328,9 +448,11 @@ Diagnosis diagnose(const Experiment& experiment, const ShipModel& ship, const Di
     diagnosis.passes.push_back(std::move(record));
     if (!best) break;
     diagnosis.findings.push_back(best->fit);
-    if (pass == 0) diagnosis.cause = best->fit.effects.back().cause;
     base = best->as_base;
   }
+  if (progress) progress(total, total, "revisiting the findings");
+  revisit(model, options, base, diagnosis);
+  name_the_cause(model, options, diagnosis);
   if (progress) progress(total, total, "done");
   diagnosis.extension = base.all;
   return diagnosis;

@@ -11,6 +11,11 @@
 //    motion it improves (the rule is stated in diagnosis/selection.hpp and in the
 //    report's evidence); the best one is `cause`.
 //    A second pass fits every remaining cause on top of the first finding (two causes at once).
+// 4. Revisit: every finding of the final model is tested again against the model without it
+//    (refitted without it, held out the same way); one the others make redundant is dropped.
+//    `cause` is then the finding best supported alone (lowest held-out error of the first pass);
+//    `alternatives` the first pass's significant candidates that the held-out repeats cannot tell
+//    apart from it (paired one-sided t test of their difference below the threshold of (b)).
 // The report's JSON form is spec/measured-data.md's (baseline, findings, cause).
 #include <functional>
 #include <map>
@@ -67,6 +72,8 @@ struct CandidateFit {
   bool significant = false;                    // passed the noise rule
   std::vector<ParameterAtBound> at_bound;      // fitted parameters at a bound: rejected by rule (d)
   std::vector<UnexplainedMode> explains_nothing;  // every mode it improves left unexplained: rejected by rule (e)
+  std::vector<WorsenedMode> worsened;          // modes made worse beyond their noise: rejected by rule (f)
+  std::vector<double> held_out_by_repeat;      // held-out score per repeat
   bool applicable = true;                      // false: the experiment lacks what the cause needs
   std::string evidence;                        // one line, for the report
 };
@@ -77,14 +84,24 @@ struct DiagnosisPass {
   std::vector<CandidateFit> candidates;        // every candidate tried, best first
 };
 
+// A finding tested again in the final model (step 4).
+struct Revisit {
+  Cause cause = Cause::None;
+  bool kept = true;
+  std::string evidence;  // "without it: held-out 0.21 -> 0.35; drop in 5 of 5 repeats, t = ..."
+};
+
 struct Diagnosis {
   ModeErrors baseline;                         // plain model, every repeat
+  ModeErrors noise_floor;                      // per mode, mean over the repeats (ForwardModel::noise_floor)
   std::string metric = "nrmse";
   double skipped_start = 0.0;                  // s left out at each record's start (skip_start_up)
   std::vector<DiagnosisPass> passes;
   std::vector<CandidateFit> findings;          // accepted, in the order found
   Cause cause = Cause::None;                   // the single best-supported finding
-  std::vector<Effect> extension;               // every finding's effect (the extended model)
+  std::vector<Cause> alternatives;             // not distinguishable from `cause` on the held-out repeats
+  std::vector<Revisit> revisits;               // step 4, one per finding when there were several
+  std::vector<Effect> extension;               // every kept finding's effect (the extended model)
   std::vector<std::string> warnings;
 };
 

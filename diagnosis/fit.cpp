@@ -82,37 +82,67 @@ EffectsFit fit_effects(const ForwardModel& model, const std::vector<int>& runs, 
   }
   const ResidualFunction residuals = [&](const Eigen::VectorXd& p) { return all_residuals(model, runs, effects_of(layout, p)); };
   if (grid_start) {
+    // Parameter by parameter, each grid tried at the best values of the parameters before it.
     const CauseFitSetup setup = cause_fit_setup(start.back().cause, model);
     const Eigen::Index first = layout.offsets.back();
+    const std::vector<Transform> t = transforms(start.back().cause);
+    // A u^2 parameter at exactly 0 has no gradient: it starts from its grid's first value.
+    for (std::size_t p = 0; p < setup.grids.size(); ++p)
+      if (t[p] == Transform::Square && u[first + static_cast<Eigen::Index>(p)] == 0.0 && !setup.grids[p].empty())
+        u[first + static_cast<Eigen::Index>(p)] = setup.grids[p].front();
     double best = residuals(u).squaredNorm();
-    Eigen::VectorXd trial = u;
-    for (double g : setup.grid) {
-      trial[first] = g;
-      const double cost = residuals(trial).squaredNorm();
-      if (cost < best) best = cost, u[first] = g;
+    for (std::size_t p = 0; p < setup.grids.size(); ++p) {
+      const Eigen::Index at = first + static_cast<Eigen::Index>(p);
+      Eigen::VectorXd trial = u;
+      for (double g : setup.grids[p]) {
+        trial[at] = g;
+        const double cost = residuals(trial).squaredNorm();
+        if (cost < best) best = cost, u[at] = g;
+      }
     }
   }
+  // The parameters held (CauseFitSetup::fitted false) stay at their start values: the fit moves
+  // the free ones only, v = u[free].
+  std::vector<Eigen::Index> free;
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    const CauseFitSetup setup = cause_fit_setup(start[i].cause, model);
+    for (std::size_t j = 0; j < setup.fitted.size(); ++j)
+      if (setup.fitted[j]) free.push_back(layout.offsets[i] + static_cast<Eigen::Index>(j));
+  }
+  HYDROBEM_VERIFY(!free.empty(), "no parameter to fit");
+  const Eigen::VectorXd held = u;
+  auto expand = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd full = held;
+    for (std::size_t k = 0; k < free.size(); ++k) full[free[k]] = v[static_cast<Eigen::Index>(k)];
+    return full;
+  };
+  Eigen::VectorXd v(static_cast<Eigen::Index>(free.size())), v_scale(v.size());
+  for (std::size_t k = 0; k < free.size(); ++k) v[static_cast<Eigen::Index>(k)] = u[free[k]], v_scale[static_cast<Eigen::Index>(k)] = scale[free[k]];
+  const ResidualFunction free_residuals = [&](const Eigen::VectorXd& p) { return residuals(expand(p)); };
   NonlinearFitOptions options;
   options.max_iterations = 40;
   options.tolerance = 1e-7;
   options.difference_step = 1e-4;
   options.covariance = output == FitOutput::WithUncertainty;
-  const LeastSquaresFit fit = fit_nonlinear_least_squares(residuals, u, scale, options);
+  const LeastSquaresFit fit = fit_nonlinear_least_squares(free_residuals, v, v_scale, options);
+  const Eigen::VectorXd fitted = expand(fit.parameters);
 
   EffectsFit out;
-  out.effects = effects_of(layout, fit.parameters);
+  out.effects = effects_of(layout, fitted);
   out.converged = fit.converged;
   out.cost = fit.cost;
   for (int r : runs) out.residual_count += static_cast<double>(model.residual_count(r));
   if (output == FitOutput::ParametersOnly) return out;
   out.effective_samples = effective_samples(model, runs, out.effects);
   const double inflation = std::sqrt(out.residual_count / std::max(out.effective_samples, 1.0));
+  Eigen::VectorXd u_errors = Eigen::VectorXd::Zero(layout.size);  // 0 for the parameters held
+  for (std::size_t k = 0; k < free.size(); ++k) u_errors[free[k]] = fit.standard_errors[static_cast<Eigen::Index>(k)];
   out.standard_errors.resize(layout.size);
   for (std::size_t i = 0; i < start.size(); ++i) {
     const std::vector<Transform> t = transforms(layout.causes[i]);
     for (std::size_t j = 0; j < t.size(); ++j) {
       const Eigen::Index at = layout.offsets[i] + static_cast<Eigen::Index>(j);
-      out.standard_errors[at] = inflation * fit.standard_errors[at] * slope(t[j], fit.parameters[at]);
+      out.standard_errors[at] = inflation * u_errors[at] * slope(t[j], fitted[at]);
     }
   }
   return out;

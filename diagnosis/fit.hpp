@@ -39,7 +39,8 @@ struct EffectsFit {
 enum class FitOutput { WithUncertainty, ParametersOnly };
 
 // Fits every effect of `start` jointly (their causes, from their values) on `runs`; with
-// `grid_start`, the last effect's first parameter first takes the best value of its grid.
+// `grid_start`, the last effect's parameters first take the best values of their grids
+// (cause_fit_setup.hpp), parameter by parameter.
 EffectsFit fit_effects(const ForwardModel& model, const std::vector<int>& runs, const std::vector<Effect>& start,
                        bool grid_start, FitOutput output = FitOutput::WithUncertainty);
 

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include <Eigen/Dense>
 
 #include "core/dispersion.hpp"
 #include "core/error.hpp"
+#include "diagnosis/hull_estimate.hpp"
 #include "experiments/replay_workflow.hpp"
+#include "experiments/wave_band.hpp"
 #include "wake/passing_track.hpp"
 #include "wake/suction_force.hpp"
 
@@ -120,18 +124,14 @@ void ForwardModelOptions::validate() const {
   require_option(misfit.skip_start >= 0.0 && std::isfinite(misfit.skip_start), "misfit.skip_start", misfit.skip_start,
                  "must be >= 0 s");
   if (heading_deg) require_option(std::isfinite(*heading_deg), "heading_deg", *heading_deg, "must be finite");
-  require_option(band_energy > 0.0 && band_energy <= 1.0, "band_energy", band_energy, "must be in (0, 1]");
+  require_option(wave_band_factor >= 0.0 && std::isfinite(wave_band_factor), "wave_band_factor", wave_band_factor, "must be >= 0");
   require_option(relaxation > 0.0 && relaxation <= 1.0, "relaxation", relaxation, "must be in (0, 1]");
 }
 
-std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, std::string& why_not) {
-  const ShipDescription& ship = experiment.ship;
+std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, const ShipModel& ship, std::string& why_not) {
+  const ShipDescription& stated = experiment.ship;
   if (!experiment.passing_ship) {
     why_not = "the experiment has no [passing_ship]";
-    return std::nullopt;
-  }
-  if (!ship.length || !ship.beam || !ship.draft) {
-    why_not = "the experiment's [ship] has no length_m, beam_m and draft_m (the moored hull of the suction model)";
     return std::nullopt;
   }
   const PassingShip& p = *experiment.passing_ship;
@@ -139,16 +139,33 @@ std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, std::str
     why_not = "the [passing_ship] has no abeam_time_s";
     return std::nullopt;
   }
-  const double cb = std::clamp(ship.mass / (experiment.rho * *ship.length * *ship.beam * *ship.draft), 0.25, 0.99);
-  return SuctionHulls{wake::hull_from_block_coefficient(p.length, p.beam, p.draft, kPassingBlockCoefficient),
-                      wake::hull_from_block_coefficient(*ship.length, *ship.beam, *ship.draft, cb)};
+  SuctionHulls hulls;
+  hulls.passing = wake::hull_from_block_coefficient(p.length, p.beam, p.draft, kPassingBlockCoefficient);
+  if (stated.length && stated.beam && stated.draft) {
+    const double cb = std::clamp(stated.mass / (experiment.rho * *stated.length * *stated.beam * *stated.draft), 0.25, 0.99);
+    hulls.at_rest = wake::hull_from_block_coefficient(*stated.length, *stated.beam, *stated.draft, cb);
+    return hulls;
+  }
+  const Matrix6d c = ship.restoring();
+  const std::optional<MainDimensions> d =
+      main_dimensions_from_hydrostatics(ship.mass.mass, experiment.rho, ship.hydrodynamics->table.g, c(2, 2), c(4, 4), why_not);
+  if (!d) {
+    why_not = "the experiment's [ship] has no length_m, beam_m and draft_m, and " + why_not;
+    return std::nullopt;
+  }
+  hulls.at_rest = wake::hull_from_block_coefficient(d->length, d->beam, d->draft, std::clamp(d->block_coefficient, 0.25, 0.99));
+  std::ostringstream note;
+  note << std::setprecision(3) << "suction: the experiment states no main dimensions of the moored ship; estimated from its mass "
+       << "and the tables' C33 and C55 (diagnosis/hull_estimate.hpp, B/T = " << kAssumedBeamToDraft << " assumed): L = " << d->length
+       << " m, B = " << d->beam << " m, T = " << d->draft << " m, Cb = " << d->block_coefficient;
+  hulls.estimated = note.str();
+  return hulls;
 }
 
-std::optional<Eigen::MatrixXd> suction_force_series(const Experiment& experiment, const Record& record, std::string& why_not) {
-  const std::optional<SuctionHulls> hulls = suction_hulls(experiment, why_not);
-  if (!hulls) return std::nullopt;
+std::optional<Eigen::MatrixXd> suction_force_series(const SuctionHulls& hulls, const Experiment& experiment, const Record& record,
+                                                    std::string& why_not) {
   try {
-    const wake::SuctionModel model(hulls->passing, hulls->at_rest, experiment.rho, experiment.depth);
+    const wake::SuctionModel model(hulls.passing, hulls.at_rest, experiment.rho, experiment.depth);
     wake::TimeGrid grid;
     grid.start = record.start, grid.step = record.step, grid.count = static_cast<int>(record.samples);
     const std::vector<wake::SuctionForce> series = wake::suction_series(model, track_of(*experiment.passing_ship), grid);
@@ -191,6 +208,8 @@ struct ForwardModel::PreparedRun {
   std::vector<Vector6cd> wave_force;  // X(w, beta_nominal) e^{ik d} eta per bin
   std::vector<Vector6cd> suction;     // F_s(w) of gain 1; empty when not applicable
   std::string suction_why_not;
+  std::size_t band_first = 1, band_last = 0;       // the forcing band's bins
+  Vector6d gauge_noise_response = Vector6d::Zero();  // s_g^2 (2 / L) sum_band |H_j|^2 (noise_floor)
 };
 
 ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, const ForwardModelOptions& options)
@@ -207,28 +226,24 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
   if (modes_.empty())
     throw InputError(experiment.runs.front().record.file.string(), 1, "motions", "no motion column that every run records");
 
-  // Per run: the gauge's bins and the last one of the band.
+  // Per run: the gauge's bins and its wave band (every bin when wave_band_factor is 0).
   struct Gauged {
     GaugeRecord gauge;
     ComplexVector eta;
-    std::size_t band = 0;
+    experiments::WaveBand band;
   };
   std::vector<Gauged> gauged;
   for (const Run& run : experiment.runs) {
     std::string gauge_name;
-    Gauged g{gauge_of_run(experiment, run, options.gauge, gauge_name), {}, 0};
+    Gauged g{gauge_of_run(experiment, run, options.gauge, gauge_name), {}, {}};
     if (g.gauge.elevation.size() < 4) throw InputError(run.record.file.string(), 1, "t_s", "a run needs at least 4 samples");
     const Eigen::Index length = padded_length(g.gauge.elevation.size());
     g.eta = real_fft(g.gauge.elevation.array() - g.gauge.elevation.mean(), length);
-    double total = 0.0, below = 0.0;
-    for (std::size_t k = 1; k < g.eta.size(); ++k) total += std::norm(g.eta[k]);
-    g.band = g.eta.size();
-    for (std::size_t k = 1; k < g.eta.size(); ++k) {
-      below += std::norm(g.eta[k]);
-      if (options.band_energy < 1.0 && below >= options.band_energy * total) {
-        g.band = k + 1;
-        break;
-      }
+    if (options.wave_band_factor > 0.0) {
+      g.band = experiments::wave_band(g.eta, options.wave_band_factor);
+    } else {
+      g.band.first = 1, g.band.last = g.eta.size() - 1;
+      g.band.noise_density = experiments::noise_density(g.eta);
     }
     gauged.push_back(std::move(g));
   }
@@ -236,7 +251,7 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
   std::map<std::pair<Eigen::Index, double>, std::size_t> widest;
   for (const Gauged& g : gauged) {
     std::size_t& w = widest[{padded_length(g.gauge.elevation.size()), g.gauge.step}];
-    w = std::max(w, g.band);
+    w = std::max(w, g.band.last + 1);
   }
   std::map<std::pair<Eigen::Index, double>, std::shared_ptr<Grid>> grids;
   for (const auto& [key, band] : widest) {
@@ -254,6 +269,9 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     grids[key] = grid;
   }
 
+  std::string hulls_why_not;
+  const std::optional<SuctionHulls> hulls = suction_hulls(experiment, ship, hulls_why_not);
+  if (hulls && !hulls->estimated.empty()) notes_.push_back(hulls->estimated);
   for (std::size_t r = 0; r < experiment.runs.size(); ++r) {
     const Run& run = experiment.runs[r];
     const GaugeRecord& gauge = gauged[r].gauge;
@@ -264,16 +282,28 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     const Eigen::Index length = padded_length(prepared->samples);
     prepared->grid = grids.at({length, gauge.step});
     const Grid& grid = *prepared->grid;
-    const std::size_t count = std::min(grid.omega.size(), gauged[r].band);
-    prepared->eta.assign(gauged[r].eta.begin(), gauged[r].eta.begin() + static_cast<std::ptrdiff_t>(count));
-    prepared->eta.resize(grid.omega.size(), 0.0);
+    const experiments::WaveBand& band = gauged[r].band;
+    const std::size_t count = std::min(grid.omega.size(), band.last + 1);
+    prepared->eta.assign(grid.omega.size(), 0.0);
+    for (std::size_t k = band.first; k < count; ++k) prepared->eta[k] = gauged[r].eta[k];
+    prepared->band_first = band.first, prepared->band_last = count > 0 ? count - 1 : 0;
     prepared->wave_force.assign(grid.omega.size(), Vector6cd::Zero());
     const double beta = prepared->heading_deg * kDeg;
     const double distance = gauge.x * std::cos(beta) + gauge.y * std::sin(beta);
-    for (std::size_t k = 1; k < count; ++k)
-      prepared->wave_force[k] = h.excitation->at(grid.omega[k], heading_in_table(h.table.heading_deg, prepared->heading_deg)) *
-                                std::polar(1.0, grid.wavenumber[k] * distance) * prepared->eta[k];
-    if (const std::optional<Eigen::MatrixXd> force = suction_force_series(experiment, run.record, prepared->suction_why_not)) {
+    // The stated model's response to the gauge's elevation, |H_j|^2 summed over the band (noise_floor).
+    Vector6d response_power = Vector6d::Zero();
+    for (std::size_t k = band.first; k < count; ++k) {
+      const Vector6cd per_elevation = h.excitation->at(grid.omega[k], heading_in_table(h.table.heading_deg, prepared->heading_deg)) *
+                                      std::polar(1.0, grid.wavenumber[k] * distance);
+      prepared->wave_force[k] = per_elevation * prepared->eta[k];
+      response_power += (grid.inverse[k] * per_elevation).cwiseAbs2();
+    }
+    prepared->gauge_noise_response =
+        response_power * (2.0 / static_cast<double>(length)) * (band.noise_density / static_cast<double>(prepared->samples));
+    std::optional<Eigen::MatrixXd> force;
+    if (hulls) force = suction_force_series(*hulls, experiment, run.record, prepared->suction_why_not);
+    else prepared->suction_why_not = hulls_why_not;
+    if (force) {
       prepared->suction.assign(grid.omega.size(), Vector6cd::Zero());
       for (int mode : {0, 1, 5}) {
         const ComplexVector bins = real_fft(force->col(mode), length);
@@ -293,8 +323,24 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
   for (std::size_t r = 0; r < measured.size(); ++r) {
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(measured[r].rows(), 6);
     for (Mode mode : modes_) m.col(index(mode)).tail(m.rows() - skip_[r]) = detrended(measured[r].col(index(mode)), skip_[r]);
+    std::vector<double> floor;
+    const Eigen::Index n = m.rows() - skip_[r];
+    for (Mode mode : modes_) {
+      const Eigen::VectorXd used = m.col(index(mode)).tail(n);
+      const double variance = used.squaredNorm() / static_cast<double>(n);
+      const double motion_noise = experiments::noise_density(real_fft(used, padded_length(n))) / static_cast<double>(n);
+      const double total = motion_noise + runs_[r]->gauge_noise_response[index(mode)];
+      floor.push_back(variance > 0.0 ? std::sqrt(total / variance) : 0.0);
+    }
+    noise_floor_.push_back(std::move(floor));
     measured_.push_back(std::move(m));
   }
+}
+
+FrequencyBand ForwardModel::wave_band(int run) const {
+  const PreparedRun& p = *runs_[static_cast<std::size_t>(run)];
+  if (p.band_last < p.band_first) return {0.0, 0.0};
+  return {p.grid->omega[p.band_first], p.grid->omega[p.band_last]};
 }
 
 Eigen::VectorXd ForwardModel::detrended(const Eigen::VectorXd& x, Eigen::Index skip) const {
@@ -358,8 +404,8 @@ bool ForwardModel::applicable(Cause cause, std::string& why_not) const {
       }
       return true;
     case Cause::SensorMisalignment:
-      if (!((has(Mode::Roll) && has(Mode::Pitch)) || (has(Mode::Surge) && has(Mode::Sway)))) {
-        why_not = "no measured pair (roll, pitch) or (surge, sway) to mix";
+      if (!has(Mode::Roll) && !has(Mode::Pitch) && !has(Mode::Surge) && !has(Mode::Sway)) {
+        why_not = "no roll, pitch, surge or sway records (the channels a misaligned sensor mixes)";
         return false;
       }
       return true;

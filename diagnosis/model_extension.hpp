@@ -48,10 +48,11 @@ struct ForwardModelOptions {
   std::optional<double> heading_deg;  // default: each run's heading_deg
   FrequencyDomainReplayOptions replay;
   MisfitOptions misfit;
-  // The bins kept: up to the table's last frequency and the frequency below which this fraction
-  // of the gauge record's variance lies (above it the record is mostly noise, the response
-  // negligible); 1 keeps every bin up to the table's last frequency, as the replay does.
-  double band_energy = 0.999;
+  // The bins that force the model: those of the gauge's wave band (experiments/wave_band.hpp:
+  // where its smoothed spectrum exceeds this factor times its noise floor), up to the table's last
+  // frequency; outside it the gauge carries only noise, and noise must drive nothing. 0 forces
+  // with every bin up to the table's last frequency, as the replay does.
+  double wave_band_factor = 10.0;
   // The linearisation's fixed-point step: B_eq <- B_eq^(1-r) B_next^r per mode. 1 is the plain
   // iteration of replay_frequency_domain; near resonance sigma_v ~ 1 / B_eq makes it crawl, and
   // r = 0.5 (the geometric mean) lands there in one step.
@@ -61,17 +62,21 @@ struct ForwardModelOptions {
 
 // The two hulls of the suction model (wake/suction_force.hpp) for an experiment: the ship at rest
 // from experiment.ship.length/beam/draft with the block coefficient of its mass (clamped to the
-// hull family's [0.25, 0.99]), the passing one from [passing_ship] with Cb = 4/9, the Wigley form (the spec states
-// no displacement for it; the fitted suction_gain absorbs the difference). Empty, with the reason
-// in `why_not`, when the experiment lacks a dimension, the passing ship or its abeam time.
+// hull family's [0.25, 0.99]), or, when the experiment states no main dimensions, estimated from
+// the stated mass and the tables' C33 and C55 (diagnosis/hull_estimate.hpp; `estimated` then says
+// so, with the numbers); the passing one from [passing_ship] with Cb = 4/9, the Wigley form (the
+// spec states no displacement for it; the fitted suction_gain absorbs the difference). Empty, with
+// the reason in `why_not`, when the experiment lacks the passing ship or its abeam time, or the
+// tables give no waterplane to estimate from.
 struct SuctionHulls {
   wake::HullForm passing, at_rest;
+  std::string estimated;  // empty when the experiment stated the moored hull's dimensions
 };
-std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, std::string& why_not);
+std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, const ShipModel& ship, std::string& why_not);
 
 // The suction force (N, N m) on the record's grid t = start + k step (samples x 6, surge, sway and
 // yaw filled) of the experiment's passing ship with gain 1; empty with `why_not` when not possible.
-std::optional<Eigen::MatrixXd> suction_force_series(const Experiment& experiment, const Record& record,
+std::optional<Eigen::MatrixXd> suction_force_series(const SuctionHulls& hulls, const Experiment& experiment, const Record& record,
                                                     std::string& why_not);
 
 // The Kelvin direction beta(w) (deg) of cause.hpp's frequency_dependent_heading.
@@ -101,6 +106,17 @@ class ForwardModel {
   // NRMSE per measured mode of `run` (detrended as above).
   std::vector<double> mode_errors(int run, const std::vector<Effect>& effects) const;
 
+  // The NRMSE per measured mode that the stated model would have on `run` if it were exactly
+  // right, from the noise alone: sqrt((s_m^2 + s_g^2 (2 / L) sum_band |H_j(w_k)|^2) / var(m_j)),
+  // s_m^2 and s_g^2 the white-noise variances of the motion record and of the gauge
+  // (experiments/wave_band.hpp's noise density over the sample count), H_j the stated model's
+  // response to the gauge's elevation (RAO times the gauge-to-origin shift), L the padded length
+  // (Parseval over the band's bins, both signs of frequency). A mode's floor: how far noise alone
+  // keeps its error from zero.
+  const std::vector<double>& noise_floor(int run) const { return noise_floor_[static_cast<std::size_t>(run)]; }
+  // The forcing band of `run` (rad/s).
+  FrequencyBand wave_band(int run) const;
+
   // The same model compared with other measured motions (samples x 6 per run, as the records'
   // grids): the diagnosis's null experiment replaces the measurement by a surrogate.
   ForwardModel with_measured(const std::vector<Eigen::MatrixXd>& measured) const;
@@ -108,6 +124,9 @@ class ForwardModel {
 
   // Peak period of the gauge spectrum (s), averaged over the runs: a time scale for the fits.
   double peak_period() const;
+  // What the model assumed that the experiment did not state (e.g. the moored hull's estimated
+  // dimensions), for the report.
+  const std::vector<std::string>& notes() const { return notes_; }
   // The stated speed of the experiment's passing ship (m/s), 0 when there is none.
   double passing_speed() const { return passing_ ? passing_->speed : 0.0; }
 
@@ -128,6 +147,8 @@ class ForwardModel {
   std::vector<std::shared_ptr<const PreparedRun>> runs_;
   std::vector<Eigen::MatrixXd> measured_;  // detrended (whole record), samples x 6
   std::vector<Eigen::Index> skip_;
+  std::vector<std::vector<double>> noise_floor_;  // per run, per measured mode
+  std::vector<std::string> notes_;
 };
 
 }  // namespace hydrobem::diagnosis

@@ -53,6 +53,13 @@ nlohmann::json explains_nothing_json(const CandidateFit& fit) {
   return out;
 }
 
+nlohmann::json worsened_json(const CandidateFit& fit) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const WorsenedMode& m : fit.worsened)
+    out.push_back({{"mode", to_string(m.mode)}, {"before", m.before}, {"after", m.after}, {"noise_floor", m.floor}});
+  return out;
+}
+
 // candidates.csv's explains_nothing cell: the modes of rule (e), ';'-separated.
 std::string explains_nothing_cell(const CandidateFit& fit) {
   std::string text;
@@ -96,6 +103,9 @@ std::string significance_text(const CandidateFit& fit) {
     }
     reasons.push_back(unexplained);
   }
+  for (const WorsenedMode& m : fit.worsened)
+    reasons.push_back("makes " + to_string(m.mode) + " worse: NRMSE " + fixed(m.before) + " -> " + fixed(m.after) + ", noise floor " +
+                      fixed(m.floor));
   std::string text = "no";
   for (std::size_t i = 0; i < reasons.size(); ++i) text += (i == 0 ? " (" : "; ") + reasons[i];
   return reasons.empty() ? text : text + ")";
@@ -121,11 +131,6 @@ std::string toml_matrix(const Matrix6d& m) {
   return text + "]";
 }
 
-std::string parameter_text(const FittedParameter& p) {
-  std::string text = p.name + " = " + fixed(p.value, 4);
-  if (std::isfinite(p.uncertainty)) text += " ± " + fixed(p.uncertainty, 2);
-  return text + " " + p.unit;
-}
 
 double display_scale(Mode mode) { return is_rotation(mode) ? 180.0 / kPi : 1.0; }
 std::string display_unit(Mode mode) { return is_rotation(mode) ? "deg" : "m"; }
@@ -393,6 +398,17 @@ void write_markdown(const Diagnosis& d, const Experiment& e, const std::vector<f
     } else {
       s << "No extension improved the held-out error beyond what fitting noise explains.\n\n";
     }
+    if (!d.alternatives.empty()) {
+      s << "Not distinguishable from it on the held-out repeats (alternatives):";
+      for (std::size_t i = 0; i < d.alternatives.size(); ++i) s << (i == 0 ? " `" : ", `") << to_string(d.alternatives[i]) << '`';
+      s << ". Each explains the records about as well; telling them apart needs other tests (e.g. a decay test).\n\n";
+    }
+    if (!d.revisits.empty()) {
+      s << "Every finding tested again against the final model without it:\n\n";
+      for (const Revisit& r : d.revisits)
+        s << "- `" << to_string(r.cause) << "`: " << (r.kept ? "kept" : "dropped") << " (" << r.evidence << ")\n";
+      s << "\n";
+    }
     const ModeErrors& after = d.findings.empty() ? d.baseline : d.findings.back().error_after;
     s << "Gain, plain model -> extended model (" << cause_names(d.extension) << "):\n\n"
       << error_table(modes, {{"baseline", &d.baseline}, {"extended (held out)", &after}}) << "\n";
@@ -404,7 +420,10 @@ void write_markdown(const Diagnosis& d, const Experiment& e, const std::vector<f
       s << i + 1 << ". `" << to_string(cause_of(f)) << "` (model: " << cause_names(f.effects) << "), held-out error "
         << fixed(f.held_out_error) << ": " << f.evidence << "\n";
     }
-    s << "\n## Baseline: the plain model on every repeat\n\n" << error_table(modes, {{d.metric, &d.baseline}}) << "\n";
+    s << "\n## Baseline: the plain model on every repeat\n\n"
+      << error_table(modes, {{d.metric, &d.baseline}, {"noise floor", &d.noise_floor}})
+      << "\nThe noise floor is the error an exactly right model would leave from the records' noise alone (the motion "
+         "sensor's white noise, and the gauge's within the wave band driven through the stated model).\n";
 
     for (std::size_t p = 0; p < d.passes.size(); ++p) {
       const DiagnosisPass& pass = d.passes[p];
@@ -446,7 +465,9 @@ void write_markdown(const Diagnosis& d, const Experiment& e, const std::vector<f
          "of its range (a factor within 1 % of 1/4 or 4, a misalignment within 1 % of 45 deg: the data were explained "
          "only by leaving the cause's physical range), and (e) in at least one mode whose held-out NRMSE it lowers (by more than 1 %) it brings that NRMSE "
          "below 0.95, i.e. explains more than 9.75 % of the measured variance (predicting no motion scores 1: a gain "
-         "made only by shrinking a wrong prediction is no evidence for the cause) (diagnosis/selection.hpp; "
+         "made only by shrinking a wrong prediction is no evidence for the cause), and (f) it makes no mode worse beyond "
+         "that mode's noise floor (a significant mean rise larger than the floor: one mode's gain never buys another's "
+         "ruin) (diagnosis/selection.hpp; "
          "each evidence line above gives the numbers). AIC is relative to "
          "the model extended (negative = better). The named cause is the best-supported significant candidate; a second "
          "pass fits the remaining causes on top of it. See docs/diagnosis.md.\n\n";
@@ -463,6 +484,15 @@ void write_markdown(const Diagnosis& d, const Experiment& e, const std::vector<f
 }
 
 }  // namespace
+
+std::string parameter_text(const FittedParameter& p) {
+  std::string text = p.name + " = " + fixed(p.value, 4);
+  if (std::isfinite(p.uncertainty)) text += " ± " + fixed(p.uncertainty, 2);
+  text += " " + p.unit;
+  // The suction gain beside the slender-body theory's value (1: the theory's force as it stands).
+  if (p.name == "suction_gain") text += " (slender-body theory: 1)";
+  return text;
+}
 
 nlohmann::json to_json(const Diagnosis& d) {
   nlohmann::json findings = nlohmann::json::array();
@@ -492,12 +522,19 @@ nlohmann::json to_json(const Diagnosis& d) {
                             {"applicable", fit.applicable},
                             {"at_bound", at_bound_json(fit)},
                             {"explains_nothing", explains_nothing_json(fit)},
+                            {"worsened", worsened_json(fit)},
                             {"evidence", fit.evidence}});
     }
   }
-  return {{"baseline", {{"error", errors_json(d.baseline)}, {"metric", d.metric}}},
+  nlohmann::json alternatives = nlohmann::json::array();
+  for (Cause c : d.alternatives) alternatives.push_back(to_string(c));
+  nlohmann::json revisits = nlohmann::json::array();
+  for (const Revisit& r : d.revisits) revisits.push_back({{"cause", to_string(r.cause)}, {"kept", r.kept}, {"evidence", r.evidence}});
+  return {{"baseline", {{"error", errors_json(d.baseline)}, {"metric", d.metric}, {"noise_floor", errors_json(d.noise_floor)}}},
           {"findings", findings},
           {"cause", to_string(d.cause)},
+          {"alternatives", alternatives},
+          {"revisits", revisits},
           {"skipped_start_s", d.skipped_start},
           {"candidates", candidates},
           {"warnings", d.warnings}};

@@ -61,6 +61,9 @@ namespace hydrobem::diagnosis {
 
 nlohmann::json to_json(const Diagnosis& diagnosis);
 
+// "b44_linear = 1.2e8 ± 3e6 N m s/rad"; the suction gain with the slender-body theory's value beside it.
+std::string parameter_text(const FittedParameter& parameter);
+
 // Writes the report folder above (created if absent); returns the files written. `options` must
 // be those the diagnosis ran with (gauge, heading, replay and misfit settings of the plots).
 std::vector<std::filesystem::path> write_report(const Diagnosis& diagnosis, const Experiment& experiment,

@@ -79,9 +79,38 @@ std::vector<UnexplainedMode> modes_explaining_nothing(const std::map<Mode, doubl
   return improved;
 }
 
+double t_threshold(const SelectionRule& rule, int repeats) {
+  return student_t_quantile(1.0 - rule.significance / std::max(rule.candidates, 1), static_cast<double>(repeats) - 1.0);
+}
+
+std::vector<WorsenedMode> modes_made_worse(const std::vector<std::vector<double>>& base,
+                                           const std::vector<std::vector<double>>& extended, const std::vector<Mode>& modes,
+                                           const std::vector<double>& floors, double t_threshold) {
+  HYDROBEM_VERIFY(base.size() == extended.size() && base.size() >= 2, "held-out errors of " << base.size() << " and "
+                                                                                             << extended.size() << " repeats");
+  const double n = static_cast<double>(base.size());
+  std::vector<WorsenedMode> out;
+  for (std::size_t j = 0; j < modes.size(); ++j) {
+    double before = 0.0, after = 0.0, rise = 0.0;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      before += base[i][j] / n, after += extended[i][j] / n;
+      rise += (extended[i][j] - base[i][j]) / n;
+    }
+    const double floor = floors[j];
+    if (!(rise > std::max(floor, kLoweredModeFraction * before))) continue;
+    double variance = 0.0;
+    for (std::size_t i = 0; i < base.size(); ++i) variance += std::pow(extended[i][j] - base[i][j] - rise, 2) / (n - 1.0);
+    const double standard_error = std::sqrt(variance / n);
+    const double t = standard_error > 0.0 ? rise / standard_error : std::numeric_limits<double>::infinity();
+    if (t > t_threshold) out.push_back({modes[j], before, after, floor, t});
+  }
+  return out;
+}
+
 SelectionOutcome select(const std::vector<double>& base, const std::vector<double>& extended,
                         const std::vector<double>& null_gains, const std::vector<ParameterAtBound>& at_bound,
-                        const std::vector<UnexplainedMode>& explains_nothing, const SelectionRule& rule) {
+                        const std::vector<UnexplainedMode>& explains_nothing, const SelectionRule& rule,
+                        const std::vector<WorsenedMode>& worsened) {
   HYDROBEM_VERIFY(base.size() == extended.size() && base.size() >= 2, "held-out errors of " << base.size() << " and "
                                                                                              << extended.size() << " repeats");
   SelectionOutcome out;
@@ -99,13 +128,13 @@ SelectionOutcome select(const std::vector<double>& base, const std::vector<doubl
   const double standard_error = std::sqrt(variance / n);
   out.t_statistic = standard_error > 0.0 ? out.mean_drop / standard_error
                                          : (out.mean_drop > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
-  out.t_threshold = student_t_quantile(1.0 - rule.significance / std::max(rule.candidates, 1), n - 1.0);
+  out.t_threshold = t_threshold(rule, out.repeats);
   out.relative_gain = base_mean > 0.0 ? out.mean_drop / base_mean : 0.0;
   out.floor = rule.minimum_relative_gain;
   for (double g : null_gains) out.floor = std::max(out.floor, 2.0 * g);
   const bool majority = 3 * out.wins > 2 * out.repeats;
   out.significant = majority && out.t_statistic > out.t_threshold && out.relative_gain > out.floor && at_bound.empty() &&
-                    explains_nothing.empty();
+                    explains_nothing.empty() && worsened.empty();
   std::ostringstream s;
   s << std::setprecision(3) << "drop in " << out.wins << " of " << out.repeats << " repeats, t = " << out.t_statistic
     << (out.t_statistic > out.t_threshold ? " > " : " <= ") << out.t_threshold << ", gain " << percent(out.relative_gain)
@@ -121,6 +150,10 @@ SelectionOutcome select(const std::vector<double>& base, const std::vector<doubl
         << explains_nothing[i].after;
     s << ')';
   }
+  for (std::size_t i = 0; i < worsened.size(); ++i)
+    s << (i == 0 ? (at_bound.empty() && explains_nothing.empty() ? "; rejected: " : "; ") : ", ") << "makes "
+      << to_string(worsened[i].mode) << " worse beyond its noise: " << worsened[i].before << " -> " << worsened[i].after
+      << ", floor " << worsened[i].floor;
   out.summary = s.str();
   return out;
 }

@@ -38,7 +38,16 @@
 //       the detection tests bring the best mode they improve to 0.035-0.12 (docs/diagnosis.md,
 //       sec. 3 (e)).
 //       The summary names the modes ("explains none of the motion it improves (NRMSE >= 0.95:
-//       roll 6.8 -> 1)").
+//       roll 6.8 -> 1)");
+//   (f) no mode is made worse beyond its noise: the score (the rms over modes of NRMSE) can buy one
+//       mode's gain with another's ruin (a heading 10 deg off took heave from NRMSE 0.037 to 0.537
+//       and pitch from 0.032 to 0.523 while roll's 2.3 fell, and passed (a)-(c)). Per mode j, with
+//       d_ij the rise of its held-out NRMSE on repeat i, the candidate is rejected when the mean
+//       rise exceeds that mode's noise floor (ForwardModel::noise_floor: the NRMSE noise alone
+//       leaves, so a rise beyond it is not noise; at least kLoweredModeFraction of the mode's error)
+//       and is significant by the one-sided paired t test of (b) at the same threshold. Each mode is
+//       tested on its own, so a mode's noise decides what counts as worse in it, not the others'.
+//       The summary names the modes ("makes heave worse beyond its noise: 0.037 -> 0.537, floor 0.03").
 #include <map>
 #include <string>
 #include <vector>
@@ -78,6 +87,25 @@ struct UnexplainedMode {
 std::vector<UnexplainedMode> modes_explaining_nothing(const std::map<Mode, double>& base,
                                                       const std::map<Mode, double>& extended);
 
+struct SelectionRule;
+
+// A mode that a candidate makes worse beyond its noise (rule (f)).
+struct WorsenedMode {
+  Mode mode = Mode::Surge;
+  double before = 0.0, after = 0.0;  // mean held-out NRMSE over the repeats
+  double floor = 0.0;                // the mode's noise floor
+  double t_statistic = 0.0;          // of the paired rise
+};
+
+// Rule (f): `base` and `extended` the held-out NRMSE per repeat and mode (repeats x modes, in
+// `modes` order), `floors` per mode, `t_threshold` the one-sided t quantile of (b).
+std::vector<WorsenedMode> modes_made_worse(const std::vector<std::vector<double>>& base,
+                                           const std::vector<std::vector<double>>& extended, const std::vector<Mode>& modes,
+                                           const std::vector<double>& floors, double t_threshold);
+
+// The one-sided threshold of (b) for `repeats` repeats: Student's t at 1 - alpha / K.
+double t_threshold(const SelectionRule& rule, int repeats);
+
 struct SelectionRule {
   double significance = 0.05;          // alpha before the Bonferroni correction
   double minimum_relative_gain = 0.01; // the floor's least value
@@ -89,7 +117,7 @@ struct SelectionOutcome {
   double mean_drop = 0.0, t_statistic = 0.0, t_threshold = 0.0;
   double relative_gain = 0.0, floor = 0.0;
   bool significant = false;
-  // "drop in 6 of 6 repeats, t = 12.3 > 4.0, gain 38 % > floor 1.0 %", and when (d) or (e)
+  // "drop in 6 of 6 repeats, t = 12.3 > 4.0, gain 38 % > floor 1.0 %", and when (d), (e) or (f)
   // fails "; rejected: parameter gauge_gain = 3.99 at its bound 4" and "; rejected: explains
   // none of the motion it improves (NRMSE >= 0.95: roll 6.8 -> 1)"
   std::string summary;
@@ -97,9 +125,11 @@ struct SelectionOutcome {
 
 // `base` and `extended`: held-out errors per repeat (same length >= 2); `null_gains`: g_s;
 // `at_bound`: the fit's parameters at a bound (parameters_at_bound of the fit on all repeats);
-// `explains_nothing`: modes_explaining_nothing of the candidate's held-out errors per mode.
+// `explains_nothing`: modes_explaining_nothing of the candidate's held-out errors per mode;
+// `worsened`: modes_made_worse of them.
 SelectionOutcome select(const std::vector<double>& base, const std::vector<double>& extended,
                         const std::vector<double>& null_gains, const std::vector<ParameterAtBound>& at_bound,
-                        const std::vector<UnexplainedMode>& explains_nothing, const SelectionRule& rule);
+                        const std::vector<UnexplainedMode>& explains_nothing, const SelectionRule& rule,
+                        const std::vector<WorsenedMode>& worsened = {});
 
 }  // namespace hydrobem::diagnosis

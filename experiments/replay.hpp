@@ -13,7 +13,11 @@
 //   experiments/spectral.hpp) to half the stepper's step so the force is not interpolated
 //   linearly; it includes the quadratic damping and starts from rest at the record's first sample.
 // - frequency domain: xi(w) = Z(w)^{-1} X(w, beta) eta_0(w) on the bins of the zero-padded DFT of
-//   the record, transformed back (ship_model.hpp for Z). Exact for a linear model; the quadratic
+//   the record, transformed back (ship_model.hpp for Z), with A(w) and B(w) from the tables by
+//   default (RadiationModel::Table: the frequency-domain model itself; the stepper's fitted
+//   state-space model misses the table's B(w) by a few per cent, which a diagnosis would read as a
+//   cause; RadiationModel::StateSpace gives the exact linear counterpart of the stepper instead).
+//   Exact for a linear model; the quadratic
 //   damping enters, when `linearise_quadratic`, as the stochastic equivalent linear damping
 //   B_eq = sqrt(8/pi) sigma_v B_2 (Borgman 1969; e.g. Journee & Massie 2001, sec. 6.3.2), with
 //   sigma_v the replayed velocity's standard deviation, iterated to a fixed point.
@@ -53,7 +57,7 @@ ReplayResult replay_time_domain(const ShipModel& ship, const GaugeRecord& gauge,
                                 const TimeDomainReplayOptions& options = {});
 
 struct FrequencyDomainReplayOptions {
-  RadiationModel radiation = RadiationModel::StateSpace;
+  RadiationModel radiation = RadiationModel::Table;
   bool linearise_quadratic = true;
   int max_iterations = 50;         // of the equivalent linearisation
   double tolerance = 1e-6;         // relative change of B_eq

@@ -161,6 +161,20 @@ inline Check relative_parameter_check(const std::string& name, double fraction) 
   return check;
 }
 
+// A sensor frame turned by a: the fitted channel fractions of the rotational pair hold it as their
+// antisymmetric part, f_rp = -f_pr = sin a (diagnosis/cause.hpp), so the angle compared is
+// asin((f_rp - f_pr) / 2) in degrees, against the hidden misalignment_deg.
+inline Check frame_rotation_check(double tolerance_deg) {
+  Check check;
+  check.what = "frame rotation (deg) from the fitted channel fractions";
+  check.fitted = [](const CandidateFit& f, const Experiment&) {
+    return std::asin(0.5 * (fitted(f, "roll_from_pitch") - fitted(f, "pitch_from_roll"))) * 180.0 / std::numbers::pi;
+  };
+  check.hidden = [](const Effect& h, const Experiment&) { return h.parameter("misalignment_deg"); };
+  check.tolerance = tolerance_deg;
+  return check;
+}
+
 // Viscous damping: records of one sea state fix only the equivalent linear damping
 // B_eq = b_1 + sqrt(8/pi) sigma_v b_2 (docs/diagnosis.md, sec. 2), so that is what is compared,
 // fitted and hidden at the same sigma_v (rate_rms of the measured angle), within `fraction` of

@@ -26,8 +26,8 @@ Effect springs(double c) { return {Cause::HorizontalRestoring, {{"c11_n_per_m", 
 INSTANTIATE_TEST_SUITE_P(
     HiddenEffects, HorizontalDetection,
     ::testing::Values(
-        DetectionCase{"misalignment_10", {Cause::SensorMisalignment, {{"misalignment_deg", 10.0}}}, parameter_check("misalignment_deg", 1.0), 2, {}, {}},
-        DetectionCase{"misalignment_6", {Cause::SensorMisalignment, {{"misalignment_deg", 6.0}}}, parameter_check("misalignment_deg", 1.0), 7, {}, {}},
+        DetectionCase{"misalignment_10", {Cause::SensorMisalignment, {{"misalignment_deg", 10.0}}}, testing::frame_rotation_check(1.0), 2, {}, {}},
+        DetectionCase{"misalignment_6", {Cause::SensorMisalignment, {{"misalignment_deg", 6.0}}}, testing::frame_rotation_check(1.0), 7, {}, {}},
         DetectionCase{"springs_44", springs(4.4e6), testing::relative_parameter_check("c22_n_per_m", 0.3), 2, {}, kSwell},
         DetectionCase{"springs_25", springs(2.5e6), testing::relative_parameter_check("c22_n_per_m", 0.3), 7, {}, kSwell}),
     testing::case_name);

@@ -4,6 +4,7 @@
 // components from 0 to about 75 deg, each at the Kelvin angle of its frequency; the runs state one
 // nominal heading, as the seed experiment did. passing_ship_suction: the suction pulse of the
 // same ship acting on the FPSO in a moderate JONSWAP sea (Hs 1.5 m, Tp 10 s at 150 deg).
+#include <algorithm>
 #include <utility>
 
 #include "tests/diagnosis/detection_fixture.hpp"
@@ -56,9 +57,12 @@ TEST(KelvinWakeDetection, NamesTheSpeedOfAShortWakeAndRejectsTheDampingThatSwitc
     const CandidateFit* damping = testing::first_pass_candidate(out.diagnosis, cause);
     ASSERT_NE(damping, nullptr) << to_string(cause);
     EXPECT_FALSE(damping->significant) << damping->evidence;
-    ASSERT_EQ(damping->explains_nothing.size(), 1u) << damping->evidence;
-    EXPECT_EQ(damping->explains_nothing.front().mode, mode) << damping->evidence;
-    EXPECT_NEAR(damping->explains_nothing.front().after, 1.0, kSwitchedOffNrmseTolerance) << damping->evidence;
+    // The mode switched off is among those it improves without explaining (a coupled mode, e.g.
+    // heave beside pitch, may be nudged too and stays unexplained).
+    const auto switched = std::find_if(damping->explains_nothing.begin(), damping->explains_nothing.end(),
+                                       [&](const UnexplainedMode& m) { return m.mode == mode; });
+    ASSERT_NE(switched, damping->explains_nothing.end()) << damping->evidence;
+    EXPECT_NEAR(switched->after, 1.0, kSwitchedOffNrmseTolerance) << damping->evidence;
     EXPECT_NE(damping->evidence.find("rejected: explains none of the motion it improves"), std::string::npos) << damping->evidence;
   }
 }

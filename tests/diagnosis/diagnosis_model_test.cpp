@@ -81,7 +81,7 @@ TEST(ForwardModel, WithoutEffectsEqualsTheFrequencyDomainReplay) {
   const ShipModel ship = damped_fpso();
   const Experiment e = wave_experiment(1, 300.0, 0.5, 3);
   ForwardModelOptions options;
-  options.band_energy = 1.0;  // every bin, as the replay
+  options.wave_band_factor = 0.0;  // every bin, as the replay
   const ForwardModel model(ship, e, options);
   const experiments::Run& run = e.runs.front();
   const GaugeRecord gauge{run.record.gauge("S1"), run.record.step, 0.0, -80.0};
@@ -98,7 +98,7 @@ TEST(ForwardModel, ModelCausesEqualTheReplayOfTheModifiedShip) {
                                        Effect{Cause::InertiaError, {{"roll_inertia_factor", 1.2}}},
                                        Effect{Cause::ViscousRollDamping, {{"b44_linear", 3e8}}}};
   ForwardModelOptions every_bin;
-  every_bin.band_energy = 1.0;
+  every_bin.wave_band_factor = 0.0;
   const ForwardModel model(ship, e, every_bin);
   const experiments::Run& run = e.runs.front();
   const GaugeRecord gauge{run.record.gauge("S1"), run.record.step, 0.0, -80.0};
@@ -113,7 +113,7 @@ TEST(ForwardModel, HeadingOffsetEqualsTheReplayAtTheTurnedHeading) {
   const ShipModel ship = damped_fpso();
   const Experiment e = wave_experiment(1, 300.0, 0.5, 5);
   ForwardModelOptions every_bin;
-  every_bin.band_energy = 1.0;
+  every_bin.wave_band_factor = 0.0;
   const ForwardModel model(ship, e, every_bin);
   const experiments::Run& run = e.runs.front();
   const GaugeRecord gauge{run.record.gauge("S1"), run.record.step, 0.0, -80.0};
@@ -204,7 +204,7 @@ TEST(BoundReached, FlagsFactorsWithinOnePercentOfAQuarterOrFourOnly) {
   EXPECT_FALSE(bound_reached(Transform::BoundedLog, 3.95).has_value());
   EXPECT_FALSE(bound_reached(Transform::BoundedLog, 1.15).has_value());
   // Clamped at the neutral 0 (no damping added), or unbounded: never at a bound.
-  EXPECT_FALSE(bound_reached(Transform::NonNegative, 0.0).has_value());
+  EXPECT_FALSE(bound_reached(Transform::Square, 0.0).has_value());
   EXPECT_FALSE(bound_reached(Transform::Log, 1e6).has_value());
   // Of an effect: only its bounded parameters, by name.
   const std::vector<ParameterAtBound> inertia =
@@ -254,7 +254,8 @@ INSTANTIATE_TEST_SUITE_P(
                       InverseCase{{Cause::GmError, {{"gm_change_m", -0.8}}}, "gm_change_m", 0.05},
                       InverseCase{{Cause::InertiaError, {{"roll_inertia_factor", 1.3}, {"pitch_inertia_factor", 1.0}}},
                                   "roll_inertia_factor", 0.03},
-                      InverseCase{{Cause::SensorMisalignment, {{"misalignment_deg", 4.0}}}, "misalignment_deg", 0.2},
+                      // A tilted roll axis: roll reads 15 % of the pitch, pitch unaffected.
+                      InverseCase{{Cause::SensorMisalignment, {{"roll_from_pitch", 0.15}}}, "roll_from_pitch", 0.005},
                       InverseCase{{Cause::WaveGaugeGain, {{"gauge_gain", 0.85}}}, "gauge_gain", 0.02},
                       InverseCase{{Cause::ViscousRollDamping, {{"b44_linear", 1.2e9}}}, "b44_linear", 3e8}));
 

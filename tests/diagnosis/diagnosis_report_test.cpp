@@ -73,6 +73,7 @@ CandidateFit roll_damping_switched_off() {
 Diagnosis example_diagnosis() {
   Diagnosis d;
   d.baseline = {{Mode::Roll, 0.61}, {Mode::Pitch, 0.93}};
+  d.noise_floor = {{Mode::Roll, 0.04}, {Mode::Pitch, 0.05}};
   CandidateFit offset;
   offset.effects = {Effect{Cause::HeadingOffset, {{"heading_offset_deg", 0.4}}}};
   offset.parameters = {{"heading_offset_deg", "deg", 0.4, 0.7}};
@@ -91,6 +92,7 @@ Diagnosis example_diagnosis() {
   d.passes.push_back({roll_damping_fit().effects, roll_damping_fit().error_after, {second}});
   d.findings = {roll_damping_fit()};
   d.cause = Cause::ViscousRollDamping;
+  d.alternatives = {Cause::InertiaError};
   d.extension = roll_damping_fit().effects;
   return d;
 }
@@ -98,8 +100,12 @@ Diagnosis example_diagnosis() {
 TEST(DiagnosisJson, HasExactlyTheSpecKeysWithTheDiagnosisValues) {
   const nlohmann::json j = to_json(example_diagnosis());
   // The spec's keys, and only the documented extras beside them.
-  EXPECT_EQ(keys_of(j), (std::set<std::string>{"baseline", "findings", "cause", "candidates", "skipped_start_s", "warnings"}));
-  EXPECT_EQ(keys_of(j["baseline"]), (std::set<std::string>{"error", "metric"}));
+  EXPECT_EQ(keys_of(j), (std::set<std::string>{"baseline", "findings", "cause", "alternatives", "revisits", "candidates",
+                                               "skipped_start_s", "warnings"}));
+  EXPECT_EQ(keys_of(j["baseline"]), (std::set<std::string>{"error", "metric", "noise_floor"}));
+  EXPECT_EQ(j["baseline"]["noise_floor"]["pitch"].get<double>(), 0.05);
+  EXPECT_EQ(j["alternatives"], nlohmann::json::array({"inertia_error"}));
+  EXPECT_TRUE(j["revisits"].is_array());
   EXPECT_EQ(j["baseline"]["metric"], "nrmse");
   EXPECT_EQ(j["baseline"]["error"]["roll"].get<double>(), 0.61);
   EXPECT_EQ(j["baseline"]["error"]["pitch"].get<double>(), 0.93);

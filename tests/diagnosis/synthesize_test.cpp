@@ -130,7 +130,9 @@ TEST(Synthesize, WithNothingHiddenTheFrequencyDomainReplayReproducesTheWrittenMo
   const Experiment e = synthesized(spec, folder);
   const Record& record = e.runs[0].record;
   const GaugeRecord gauge{record.gauge("S1"), record.step, e.gauges[0].x, e.gauges[0].y};
-  const ReplayResult replay = replay_frequency_domain(spec.ship, gauge, *e.runs[0].heading_deg);
+  FrequencyDomainReplayOptions stepper_radiation;  // the truth's stepper radiation model, in the frequency domain
+  stepper_radiation.radiation = RadiationModel::StateSpace;
+  const ReplayResult replay = replay_frequency_domain(spec.ship, gauge, *e.runs[0].heading_deg, stepper_radiation);
   MisfitOptions options;
   options.skip_start = 300.0;
   const Eigen::Index kept = static_cast<Eigen::Index>(record.samples) - 600;

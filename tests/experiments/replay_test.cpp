@@ -56,7 +56,9 @@ TEST(Replay, FrequencyDomainReplayAgreesWithTheStepperForALinearModel) {
   const GaugeRecord gauge = wave_group(3);
   const double heading = 150.0;
   const ReplayResult td = replay_time_domain(ship, gauge, heading);
-  const ReplayResult fd = replay_frequency_domain(ship, gauge, heading);
+  FrequencyDomainReplayOptions stepper_radiation;  // the stepper's own radiation model: same model, two domains
+  stepper_radiation.radiation = RadiationModel::StateSpace;
+  const ReplayResult fd = replay_frequency_domain(ship, gauge, heading, stepper_radiation);
   for (int mode : {2, 3, 4}) {
     const Misfit m = compare_motion(td.motions.col(mode), fd.motions.col(mode), gauge.step);
     EXPECT_LT(m.nrmse, kDomainAgreement) << "mode " << mode + 1;
