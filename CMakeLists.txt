@@ -33,7 +33,7 @@ include(cmake/hydrobem.cmake)
 
 # One library target per folder of DESIGN.md; each names exactly what it may use.
 # The lower layers come first. A folder joins the build when its CMakeLists.txt exists.
-foreach(dir core meshes green panel rao timedomain wake experiments)
+foreach(dir core meshes green panel rao timedomain wake experiments diagnosis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
