@@ -6,7 +6,7 @@
 // The synthesis is a steady state; the replay is the response to the record alone (the zero-
 // padded DFT of the finite record), so its ends differ from the steady state for reasons of the
 // replay, not of the model: at the start the ship is at rest before the first sample (the roll
-// transient's e-folding time 2 (M + A44) / B44 is about 80 s for the FPSO), and at
+// transient's e-folding time 2 (M + A44) / B44 is about 80 s for the FPSO, 150 s for the tanker), and at
 // the end the waves after the last sample are missing although the excitation of a 200 m hull
 // answers them ahead of time (X(w) relative to the elevation at the origin is not causal over
 // about L / c), so 600 s at the start and 100 s at the end of 1800 s records are left out.
@@ -14,13 +14,15 @@
 // then the state-space fit):
 //            surge        sway         heave           roll            pitch           yaw
 //   FPSO     0.68 / 0.60  0.64 / 0.25  0.0013 / 0.0067 0.0004 / 0.0031 0.0006 / 0.0086 0.0035 / 0.0074
+//   tanker   9.7  / 9.8   6.6  / 7.3   0.0019 / 0.013  0.0043 / 0.025  0.0008 / 0.0027 2.1    / 1.1
 // (FPSO over the whole record, table radiation: heave 0.019, pitch 0.0067, yaw 0.020, from the
-// end alone.) Surge and sway: the replay's own low-frequency drift. Below the
+// end alone.) Surge, sway and the tanker's yaw: the replay's own low-frequency drift. Below the
 // waves the synthesized surge has 0.05 % of its variance, the replay's is 30 times the whole
 // measured one: the record's truncation leaks into bins where 1 / (w^2 (M + A)) is large and the
 // coefficients are held below the table's first frequency (issue 16 item 3); within the wave band
 // (0.3-2.6 rad/s) the FPSO's surge is off by 0.023 and its sway by 0.021. The state-space fit
-// costs the FPSO's roll (2 % of critical stated) 0.3 %.
+// costs the tanker's sharp roll resonance 2.5 % (issue 16: 2-4 %), the FPSO's (2 % of critical
+// stated) 0.3 %.
 // So the modes with restoring are asserted at 0.5 % now (and the FPSO's yaw); the other modes in
 // the DISABLED tests below, to be enabled when the replay keeps out of the band where the gauge
 // holds no waves (issue 16, "Errors and fits restricted to the band where the gauge carries
@@ -94,6 +96,16 @@ void expect_within(const Replayed& r, std::initializer_list<Mode> modes) {
 
 TEST(ExactReplay, FpsoSynthesizedFromItsTablesReplaysWithinHalfAPercentInHeaveRollPitchAndYaw) {
   expect_within(replayed(testing::Ship::Fpso), {Mode::Heave, Mode::Roll, Mode::Pitch, Mode::Yaw});
+}
+
+TEST(ExactReplay, TankerSynthesizedFromItsTablesReplaysWithinHalfAPercentInHeaveRollAndPitch) {
+  expect_within(replayed(testing::Ship::Tanker), {Mode::Heave, Mode::Roll, Mode::Pitch});
+}
+
+// Fails today in surge, sway and yaw (9.7, 6.6 and 2.1, see the top; the tanker's table starts at
+// 0.2 rad/s, so the held coefficients reach further into the waves' low-frequency leakage).
+TEST(ExactReplay, DISABLED_TankerSynthesizedFromItsTablesReplaysWithinHalfAPercentInEveryMode) {
+  expect_within(replayed(testing::Ship::Tanker), {Mode::Surge, Mode::Sway, Mode::Heave, Mode::Roll, Mode::Pitch, Mode::Yaw});
 }
 
 // Fails today in surge and sway (0.68 and 0.64, see the top): the replay's low-frequency drift.
