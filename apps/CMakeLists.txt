@@ -4,7 +4,7 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_comman
 file(GLOB run_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run_*.cpp)
 add_executable(hydrobem main.cpp output.cpp ${command_sources} ${run_sources})
 target_include_directories(hydrobem PRIVATE ${PROJECT_SOURCE_DIR})
-foreach(lib core meshes green panel rao timedomain wake experiments)
+foreach(lib core meshes green panel rao timedomain wake experiments diagnosis)
   if(TARGET hydrobem_${lib})
     target_link_libraries(hydrobem PRIVATE hydrobem::${lib})
   endif()

@@ -1,6 +1,8 @@
 // `hydrobem synthesize SPEC.toml [-o FOLDER] [--json] [--quiet]`: writes a synthetic experiment
 // folder (spec/measured-data.md) from the synthesis file's model, waves, hidden effects and noise
-// (experiments/synthesize.hpp; the file's keys are described in experiments/synthesis_file.cpp).
+// (experiments/synthesize.hpp, the time-domain synthesizer, or with [output] method =
+// "exact_frequency" diagnosis/exact_synthesis.hpp; the file's keys are described in
+// experiments/synthesis_file.cpp).
 // Ask "could our gauges even detect this effect?" by synthesizing it and running `hydrobem
 // diagnose` on the folder.
 //
@@ -12,6 +14,7 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
+#include "diagnosis/exact_synthesis.hpp"
 #include "experiments/synthesize.hpp"
 
 namespace hydrobem::app {
@@ -28,7 +31,10 @@ void run_synthesize(const SynthesizeArguments& args) {
   experiments::SynthesisFile file = experiments::read_synthesis_file(args.spec);
   if (!args.output.empty()) file.output_folder = std::filesystem::absolute(args.output);
   std::vector<std::string> warnings;
-  experiments::synthesize_experiment(file, &warnings);
+  if (file.method == "exact_frequency")
+    experiments::located_in(file, [&] { diagnosis::write_exact_experiment(diagnosis::exact_spec_from(file.spec), file.output_folder); });
+  else
+    experiments::synthesize_experiment(file, &warnings);
   for (const std::string& w : warnings) print_warning(w);
   const experiments::SynthesisSpec& spec = file.spec;
   if (args.json) {
@@ -37,6 +43,7 @@ void run_synthesize(const SynthesizeArguments& args) {
     print_json({{"folder", file.output_folder.string()},
                 {"name", spec.name},
                 {"waves", experiments::to_string(spec.waves.kind)},
+                {"method", file.method},
                 {"runs", spec.repeats},
                 {"duration_s", spec.duration},
                 {"sample_rate_hz", spec.sample_rate},
@@ -46,7 +53,7 @@ void run_synthesize(const SynthesizeArguments& args) {
     return;
   }
   if (args.quiet) return;
-  std::cout << "wrote " << spec.repeats << " runs of " << spec.duration << " s (" << experiments::to_string(spec.waves.kind) << ")"
+  std::cout << "wrote " << spec.repeats << " runs of " << spec.duration << " s (" << experiments::to_string(spec.waves.kind) << ", " << file.method << ")"
             << (spec.decay_tests ? " and the roll and pitch decay tests" : "") << " into " << file.output_folder.string() << "\n";
   for (const experiments::Effect& e : spec.hidden) {
     std::cout << "  hidden: " << experiments::to_string(e.cause);

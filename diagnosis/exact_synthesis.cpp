@@ -489,4 +489,49 @@ void write_exact_experiment(const ExactSynthesisSpec& spec, const std::filesyste
   write_experiment_toml(spec, folder);
 }
 
+ExactSynthesisSpec exact_spec_from(const experiments::SynthesisSpec& spec) {
+  const auto refuse = [](const std::string& field, const std::string& what) {
+    throw InputError("", 0, field, what + ": the exact frequency-domain synthesizer does not make it (output.method = \"time_domain\" does)");
+  };
+  if (spec.waves.kind != experiments::SyntheticWaveKind::Spectrum) refuse("waves.kind", "'" + to_string(spec.waves.kind) + "' waves");
+  if (spec.decay_tests) refuse("output.decay_tests", "decay tests");
+  if (spec.time_step > 0.0) refuse("output.time_step", "a stepper's time step");
+  if (spec.warm_up) refuse("output.warm_up", "a warm-up (its records are a steady state)");
+  if (spec.speed_spread > 0.0 || spec.track_spread > 0.0) refuse("passing_ship.speed_spread", "the passing ship's per-repeat jitter");
+  require(spec.ship.hydrodynamics != nullptr, "model", "the ship has no tables");
+  ExactSynthesisSpec out;
+  out.name = spec.name;
+  out.ship.table = spec.ship.hydrodynamics->table;
+  out.ship.table.depth = spec.depth;
+  if (spec.ship.restoring_vcg && out.ship.table.restoring) {
+    // Gravity's share of C44 and C55 moved from the tables' VCG to the stated COG (WAMIT v7.4 eq. 3.2).
+    const double correction = -spec.ship.mass.mass * out.ship.table.g * (spec.ship.mass.center_of_gravity.z() - *spec.ship.restoring_vcg);
+    (*out.ship.table.restoring)(3, 3) += correction;
+    (*out.ship.table.restoring)(4, 4) += correction;
+  }
+  out.ship.mass = spec.ship.mass;
+  out.ship.linear_damping = spec.ship.damping.linear;
+  out.ship.quadratic_damping = spec.ship.damping.quadratic;
+  out.ship.springs = spec.ship.springs;
+  out.ship.length = spec.ship_length, out.ship.beam = spec.ship_beam, out.ship.draft = spec.ship_draft;
+  out.gauges = spec.gauges;
+  out.passing_ship = spec.passing_ship;
+  out.passing_block_coefficient = spec.passing_block_coefficient;
+  const timedomain::SpectrumOptions& w = spec.waves.spectrum;
+  out.sea.significant_height = w.significant_height;
+  out.sea.peak_period = w.peak_period;
+  out.sea.gamma = w.kind == timedomain::SpectrumKind::Jonswap ? w.gamma : 1.0;
+  out.sea.heading_deg = w.heading_deg;
+  out.sea.omega_min = w.omega_min;
+  out.sea.omega_max = w.omega_max;
+  out.sea.components = w.component_count;
+  out.hidden = spec.hidden;
+  out.noise = {spec.noise.gauge_fraction, spec.noise.motion_fraction};
+  out.repeats = spec.repeats;
+  out.duration = spec.duration;
+  out.sample_rate = spec.sample_rate;
+  out.seed = spec.seed;
+  return out;
+}
+
 }  // namespace hydrobem::diagnosis

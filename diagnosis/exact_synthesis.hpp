@@ -79,6 +79,7 @@
 #include "experiments/cause.hpp"
 #include "experiments/experiment_folder.hpp"
 #include "experiments/ship_model.hpp"
+#include "experiments/synthesize.hpp"
 #include "rao/hydro_database.hpp"
 
 namespace hydrobem::diagnosis {
@@ -158,5 +159,13 @@ ExactRepeat synthesize_exact_repeat(const ExactSynthesisSpec& spec, int repeat);
 // Writes the folder (experiment.toml, tables/<name>.1 .3 .hst, runs/T01.csv ...), every file
 // atomically; it loads with experiments::load_experiment.
 void write_exact_experiment(const ExactSynthesisSpec& spec, const std::filesystem::path& folder);
+
+// The exact synthesizer's spec of a synthesis file's (`hydrobem synthesize` with [output] method =
+// "exact_frequency"): the same ship (its tables' restoring with the VCG correction
+// -m g (z_g - vcg) on C44 and C55 where restoring_vcg is set, WAMIT manual v7.4 eq. 3.2), damping,
+// springs, gauges, passing ship, JONSWAP / Pierson-Moskowitz (gamma 1) sea, effects, noise and
+// output. InputError naming the field for what this synthesizer does not make: waves other than
+// a spectrum, decay tests, a stepper's time step or warm-up, the passing ship's jitter.
+ExactSynthesisSpec exact_spec_from(const experiments::SynthesisSpec& spec);
 
 }  // namespace hydrobem::diagnosis

@@ -29,7 +29,9 @@
 //   [[effects]]                           # cause = "...", then its parameters by name (cause.hpp)
 //   [noise]                               # gauge_fraction, motion_fraction
 //   [output]                              # folder (required), repeats, duration_s, sample_rate_hz,
-//                                         # time_step_s, warm_up_s, seed, decay_tests
+//                                         # time_step_s, warm_up_s, seed, decay_tests,
+//                                         # method = "time_domain" (default) | "exact_frequency"
+//                                         # (diagnosis/exact_synthesis.hpp: spectrum waves only)
 #include <functional>
 #include <optional>
 #include <string>
@@ -184,7 +186,7 @@ void read_noise(const TomlReader& r, SynthesisSpec& spec) {
 
 std::filesystem::path read_output(const TomlReader& r, SynthesisSpec& spec) {
   const toml::table& t = r.required_table(r.root(), "", "output", "(folder = where the experiment is written)");
-  r.only_keys(t, "output", {"folder", "repeats", "duration_s", "sample_rate_hz", "time_step_s", "warm_up_s", "seed", "decay_tests"});
+  r.only_keys(t, "output", {"folder", "repeats", "duration_s", "sample_rate_hz", "time_step_s", "warm_up_s", "seed", "decay_tests", "method"});
   const auto folder = r.relative_path(t, "output", "folder");
   if (!folder) r.fail(t, "output.folder", "is required");
   spec.repeats = integer_count(r, t, "output", "repeats", spec.repeats);
@@ -240,6 +242,11 @@ SynthesisFile read_synthesis_file(const std::filesystem::path& file) {
   read_effects(r, spec);
   read_noise(r, spec);
   out.output_folder = read_output(r, spec);
+  if (const auto method = r.text(*r.root()["output"].as_table(), "output", "method")) {
+    if (*method != "time_domain" && *method != "exact_frequency")
+      r.fail(*r.root()["output"]["method"].node(), "output.method", "'" + *method + "' is not one of: time_domain, exact_frequency");
+    out.method = *method;
+  }
   read_model(r, spec);
   if (passing_mass) {
     const PassingShip& p = *spec.passing_ship;

@@ -122,11 +122,14 @@ void synthesize_experiment(const SynthesisSpec& spec, const std::filesystem::pat
 // The synthesis file of `hydrobem synthesize SPEC.toml` (every key checked, errors name file,
 // line and key): [model] (experiment = folder whose ship and gauges to use, or tables + mass
 // properties), [waves], [[effects]] (cause = "...", and its parameters by name), [noise],
-// [output] (folder, repeats, duration_s, sample_rate_hz, seed).
+// [output] (folder, repeats, duration_s, sample_rate_hz, seed, method).
 struct SynthesisFile {
   SynthesisSpec spec;
   std::filesystem::path output_folder;  // absolute
   std::filesystem::path source;         // absolute: the synthesis file read
+  // [output] method: "time_domain" (default: synthesize_experiment here) or "exact_frequency"
+  // (diagnosis/exact_synthesis.hpp, which apps/ calls: this folder cannot use diagnosis/).
+  std::string method = "time_domain";
 };
 SynthesisFile read_synthesis_file(const std::filesystem::path& file);
 
