@@ -54,8 +54,8 @@
 // "<channel>_from_<channel>" within one triad, e.g. roll_from_pitch = 0.15: the roll channel reads
 // roll + 0.15 pitch, pitch unaffected. The twelve names: surge_from_sway, surge_from_heave,
 // sway_from_surge, sway_from_heave, heave_from_surge, heave_from_sway, roll_from_pitch,
-// roll_from_yaw, pitch_from_roll, pitch_from_yaw, yaw_from_roll, yaw_from_pitch. A non-empty
-// mixing counts as the sensor_misalignment effect hidden (with or without misalignment_deg).
+// roll_from_yaw, pitch_from_roll, pitch_from_yaw, yaw_from_roll, yaw_from_pitch. A test that
+// hides a mixing names sensor_misalignment as the hidden cause (with or without misalignment_deg).
 //
 // Sensors last: white Gaussian noise of standard deviation `fraction` x the channel's rms (each
 // gauge and each motion, after gain, offset and misalignment), std::mt19937_64 seeded from (seed,
@@ -86,7 +86,9 @@ namespace hydrobem::diagnosis {
 
 // The stated ship.
 struct ExactShip {
-  rao::HydroDatabase table;                      // dimensional (rao/wamit_reader.hpp); restoring for `mass`'s COG
+  // Dimensional (rao/wamit_reader.hpp, which leaves the depth infinite: set it for finite-depth
+  // tables); its restoring (.hst) is the one for `mass`'s COG.
+  rao::HydroDatabase table;
   experiments::MassProperties mass;
   Vector6d linear_damping = Vector6d::Zero();    // stated viscous damping (kg/s, N m s/rad), true as well
   Vector6d quadratic_damping = Vector6d::Zero(); // (N s^2/m^2, N m s^2/rad^2)

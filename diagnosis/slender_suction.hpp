@@ -26,7 +26,9 @@
 // (prismatic coefficient 2/3), S_m = 3 V / (2 L) so that it displaces the hull's volume V; the
 // integrals by composite Simpson's rule on `intervals` intervals per hull. Far from the track
 // (|eta| >> L) F_y(abeam) -> 3 rho U^2 V_1 V_2 / (2 pi eta^4), whatever the area curves: the
-// identity the tests check.
+// identity the tests check. Beside wake/suction_force.hpp (the same theory on Wigley-family
+// hulls) for a 250 m ship 300 m off: sway within 6 %, surge within 7 %, the yaw moment about 30 %
+// smaller (tests/diagnosis/slender_suction_test.cpp).
 #include <vector>
 
 namespace hydrobem::diagnosis {

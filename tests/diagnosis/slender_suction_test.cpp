@@ -1,13 +1,16 @@
 // The exact synthesizer's passing-ship suction (diagnosis/slender_suction.hpp) against the
 // slender-body theory's identities: the far-field limit of the sway force, the symmetries of
 // fore-aft symmetric hulls, the sign (attraction abeam), the U^2 scaling, and the bottom's images
-// (finite depth pulls harder than deep water).
+// (finite depth pulls harder than deep water); and beside wake/suction_force.hpp (the
+// diagnosis's model, the same theory on Wigley-family hulls), what a hidden gain of 1 looks like.
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "diagnosis/slender_suction.hpp"
+#include "wake/hull_form.hpp"
+#include "wake/suction_force.hpp"
 
 namespace hydrobem::diagnosis {
 namespace {
@@ -68,6 +71,29 @@ TEST(SlenderSuction, FiniteDepthPullsHarderAndDeepWaterIsItsLimit) {
   const double far = SlenderSuction(kPassing, kAtRest, kRho, 1e5).at(0.0, -300.0, 12.0).sway;
   EXPECT_GT(std::abs(shallow), 2.0 * std::abs(deep));
   EXPECT_NEAR(far, deep, 1e-6 * std::abs(deep));
+}
+
+// The same theory, other hull forms: wake/suction_force.hpp's Wigley-family hulls (the passing
+// one Cb 4/9, the FPSO's block coefficient from its mass, 0.85) against this file's parabolic
+// area curves of the same volumes, for the detection tests' passage (250 m at 12 m/s, 300 m off).
+// Measured: sway within 6 % (abeam -29.1 kN here, -27.6 kN there), surge within 7 % where it is
+// large (stagger 100-200 m); the yaw moment about 30 % smaller here (the fuller Wigley-family
+// ends put more area slope far from midship). So a gain fitted with the diagnosis's model to
+// this synthesizer's suction of gain 1 is about 1.05 in sway and 0.7 in yaw: near 1, not 1.
+TEST(SlenderSuction, AgreesWithTheWakeFoldersSuctionInSwayAndSurgeForOtherHullForms) {
+  const double inf = std::numeric_limits<double>::infinity(), mass = kRho * kAtRest.volume;
+  const SlenderSuction ours(SlenderHull{250.0, 4.0 / 9.0 * 250.0 * 40.0 * 12.0}, kAtRest, kRho, inf);
+  const wake::SuctionModel theirs(wake::hull_from_block_coefficient(250.0, 40.0, 12.0, 4.0 / 9.0),
+                                  wake::hull_from_block_coefficient(200.0, 44.0, 12.0, wake::block_coefficient_from_mass(mass, kRho, 200.0, 44.0, 12.0)),
+                                  kRho, inf);
+  const double abeam = std::abs(theirs.at(0.0, -300.0, 12.0).sway);
+  for (double stagger : {0.0, 100.0, 200.0, 400.0}) {
+    const SuctionLoad a = ours.at(stagger, -300.0, 12.0);
+    const wake::SuctionForce b = theirs.at(stagger, -300.0, 12.0);
+    EXPECT_NEAR(a.sway, b.sway, 0.1 * abeam) << stagger;
+    EXPECT_NEAR(a.surge, b.surge, 0.1 * abeam) << stagger;
+    EXPECT_NEAR(a.yaw, b.yaw, 0.4 * std::max(std::abs(b.yaw), 0.01 * abeam * kAtRest.length)) << stagger;
+  }
 }
 
 }  // namespace
