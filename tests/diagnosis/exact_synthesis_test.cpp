@@ -61,7 +61,9 @@ TEST(ExactSynthesis, GaugeRecordCarriesTheStatedSignificantHeight) {
     double m0 = 0.0;
     for (const ExactComponent& c : r.components) m0 += 0.5 * c.amplitude * c.amplitude;
     EXPECT_NEAR(4.0 * std::sqrt(m0), spec.sea.significant_height, (periodic ? 0.01 : 0.02) * spec.sea.significant_height) << periodic;
-    if (periodic) EXPECT_NEAR(4.0 * rms(r.gauges[0]), 4.0 * std::sqrt(m0), 1e-9);
+    if (periodic) {
+      EXPECT_NEAR(4.0 * rms(r.gauges[0]), 4.0 * std::sqrt(m0), 1e-9);
+    }
   }
 }
 
@@ -152,6 +154,26 @@ TEST(ExactSynthesis, ModelEffectsMoveOnlyTheMotionsAndQuadraticDampingIsLinearis
   EXPECT_GT(q.equivalent_damping[3], 0.0);
   EXPECT_NEAR(q.equivalent_damping[3], std::sqrt(8.0 / kPi) * sigma * 5e10, 0.01 * q.equivalent_damping[3]);
   EXPECT_EQ(q.equivalent_damping[4], 0.0);
+}
+
+// Several effects at once, each as alone: a heading offset, a gauge's gain and clock, the roll
+// damping; and a new sea (phases) per repeat.
+TEST(ExactSynthesis, EffectsActTogetherAsEachAloneAndEveryRepeatHasNewPhases) {
+  ExactSynthesisSpec turned = base(true), all = base(true);
+  turned.hidden = {Effect{Cause::HeadingOffset, {{"heading_offset_deg", -10.0}}}};
+  all.hidden = {Effect{Cause::HeadingOffset, {{"heading_offset_deg", -10.0}}}, Effect{Cause::WaveGaugeGain, {{"gauge_gain", 0.9}}},
+                Effect{Cause::GaugeTimeOffset, {{"time_offset_s", 2.0}}}, Effect{Cause::ViscousRollDamping, {{"b44_linear", 1e9}}}};
+  const ExactRepeat a = synthesize_exact_repeat(turned, 0), b = synthesize_exact_repeat(all, 0), next = synthesize_exact_repeat(all, 1);
+  ASSERT_EQ(a.components.size(), b.components.size());
+  for (std::size_t i = 0; i < a.components.size(); i += 11) {
+    EXPECT_DOUBLE_EQ(b.components[i].heading_deg, 140.0);
+    const long n = bin_of(all, a.components[i].omega);
+    const std::complex<double> ratio = bin(b.gauges[1], n) / bin(a.gauges[1], n);
+    EXPECT_NEAR(std::abs(ratio - 0.9 * std::polar(1.0, a.components[i].omega * 2.0)), 0.0, 1e-6) << a.components[i].omega;
+    EXPECT_NE(next.components[i].phase, b.components[i].phase);
+  }
+  EXPECT_GT(rms(a.motions.col(3) - b.motions.col(3)), 0.05 * rms(a.motions.col(3)));  // the damping
+  EXPECT_LT(rms(a.motions.col(2) - b.motions.col(2)), 1e-3 * rms(a.motions.col(2)));  // heave barely feels roll damping
 }
 
 // The misalignment: the rotation of cause.hpp (roll_m = cos a roll + sin a pitch, pitch_m =
