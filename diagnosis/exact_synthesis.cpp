@@ -176,6 +176,8 @@ struct SuctionSpectrum {
   std::vector<std::array<std::complex<double>, 3>> bins;  // 0 .. P/2
 };
 
+// (FFTW's planner is not thread-safe: the plans here are made by the calling thread, one
+// synthesis at a time.)
 SuctionSpectrum suction_spectrum(const ExactSynthesisSpec& spec, double gain) {
   const experiments::PassingShip& p = *spec.passing_ship;
   const rao::HydroDatabase& table = spec.ship.table;
