@@ -33,6 +33,15 @@ const double kFactorBound = std::log(kFactorLimit);
 // passing-ship experiment of docs/passing-ship.md).
 constexpr double kAngleLimit = 45.0;
 
+// BoundedFraction keeps a channel fraction of the misalignment matrix within (-0.5, 0.5): value =
+// F tanh(u / F), F = 0.5. A channel reading half of another is a wrongly wired or labelled
+// channel, not a misaligned axis (sin 30 deg); unbounded, a fraction of -1.8 "explained" the
+// surge of a moored ship by its sway.
+constexpr double kFractionLimit = 0.5;
+
+// The limit A of a bounded A tanh(u / A) transform.
+double tanh_limit(Transform t) { return t == Transform::BoundedAngle ? kAngleLimit : kFractionLimit; }
+
 }  // namespace
 
 std::vector<Transform> transforms(Cause cause) {
@@ -45,7 +54,8 @@ std::vector<Transform> transforms(Cause cause) {
     case Cause::WaveGaugeGain: return {Transform::BoundedLog};
     case Cause::FrequencyDependentHeading: return {Transform::Log};
     case Cause::SensorMisalignment:
-      return {Transform::BoundedAngle, Transform::Linear, Transform::Linear, Transform::Linear, Transform::Linear};
+      return {Transform::BoundedAngle, Transform::BoundedFraction, Transform::BoundedFraction, Transform::BoundedFraction,
+              Transform::BoundedFraction};
     default: return std::vector<Transform>(cause_parameters(cause).size(), Transform::Linear);
   }
 }
@@ -55,7 +65,8 @@ double to_value(Transform t, double u) {
     case Transform::Square: return u * u;
     case Transform::Log: return std::exp(u);
     case Transform::BoundedLog: return std::exp(kFactorBound * std::tanh(u / kFactorBound));
-    case Transform::BoundedAngle: return kAngleLimit * std::tanh(u / kAngleLimit);
+    case Transform::BoundedAngle:
+    case Transform::BoundedFraction: return tanh_limit(t) * std::tanh(u / tanh_limit(t));
     default: return u;
   }
 }
@@ -65,7 +76,8 @@ double to_fitted(Transform t, double value) {
     case Transform::Log: return std::log(std::max(value, 1e-300));
     case Transform::BoundedLog:
       return kFactorBound * std::atanh(std::clamp(std::log(std::max(value, 1e-300)) / kFactorBound, -0.999999, 0.999999));
-    case Transform::BoundedAngle: return kAngleLimit * std::atanh(std::clamp(value / kAngleLimit, -0.999999, 0.999999));
+    case Transform::BoundedAngle:
+    case Transform::BoundedFraction: return tanh_limit(t) * std::atanh(std::clamp(value / tanh_limit(t), -0.999999, 0.999999));
     case Transform::Square: return std::sqrt(std::max(value, 0.0));
     default: return value;
   }
@@ -77,17 +89,17 @@ double slope(Transform t, double u) {
     const double th = std::tanh(u / kFactorBound);
     return to_value(t, u) * (1.0 - th * th);
   }
-  if (t == Transform::BoundedAngle) {
-    const double th = std::tanh(u / kAngleLimit);
+  if (t == Transform::BoundedAngle || t == Transform::BoundedFraction) {
+    const double th = std::tanh(u / tanh_limit(t));
     return 1.0 - th * th;
   }
-  if (t == Transform::Square) return 2.0 * u;
+  if (t == Transform::Square) return 2.0 * u;  // signed: the delta method takes its magnitude
   return 1.0;
 }
 
 std::optional<double> bound_reached(Transform t, double value) {
-  if (t == Transform::BoundedAngle) {
-    if (std::abs(value) > kAngleLimit * (1.0 - kBoundMargin)) return std::copysign(kAngleLimit, value);
+  if (t == Transform::BoundedAngle || t == Transform::BoundedFraction) {
+    if (std::abs(value) > tanh_limit(t) * (1.0 - kBoundMargin)) return std::copysign(tanh_limit(t), value);
     return std::nullopt;
   }
   if (t != Transform::BoundedLog || !(value > 0.0)) return std::nullopt;
@@ -157,6 +169,7 @@ CauseFitSetup cause_fit_setup(Cause cause, const ForwardModel& model) {
       // b_2 starts small beside the b_1 found (never at 0, where u^2 has no gradient), or over the grid.
       b2.insert(b2.begin(), 1e-3 * b2.front());
       setup.grids[1] = fitted_grid(t[1], b2);
+      setup.first_stage = {true, false};  // b_1 alone first: b_1 and b_2 together only fix B_eq
       break;
     }
     case Cause::HorizontalRestoring: {
@@ -165,9 +178,10 @@ CauseFitSetup cause_fit_setup(Cause cause, const ForwardModel& model) {
       for (int p = 0; p < 3; ++p) {
         const double m = inertia(ship, modes[p]);
         setup.scale[p] = std::sqrt(m * w * w);
-        // No spring (a tiny one: u^2 needs u != 0), or natural periods 2-50 T_p.
+        // No spring (a tiny one: u^2 needs u != 0), or natural periods 0.75-50 T_p.
         std::vector<double> c = {1e-6 * m * w * w};
-        for (double factor : {2.0, 3.0, 5.0, 8.0, 12.0, 20.0, 30.0, 50.0}) c.push_back(m * std::pow(2.0 * kPi / (factor * tp), 2));
+        for (double factor : {0.75, 1.0, 1.5, 2.0, 3.0, 5.0, 8.0, 12.0, 20.0, 30.0, 50.0})
+          c.push_back(m * std::pow(2.0 * kPi / (factor * tp), 2));
         setup.grids[static_cast<std::size_t>(p)] = fitted_grid(t[static_cast<std::size_t>(p)], c);
       }
       break;

@@ -18,7 +18,9 @@
 //   misalignment_deg:            45 tanh(u / 45) (within +-45 deg: beyond, a channel is swapped,
 //                                not misaligned), scale 2 deg; held at 0 by the diagnosis, whose
 //                                four channel fractions hold the rotation (cause.hpp)
-//   channel fractions (-):       u, scale 0.02; each fitted only when the channel that reads it is
+//   channel fractions (-):       0.5 tanh(u / 0.5) (within +-0.5: beyond, a channel is wired to the
+//                                wrong signal, not misaligned), scale 0.02; at its bound within
+//                                1 % of 0.5; each fitted only when the channel that reads it is
 //                                measured (the other channel is the model's, measured or not)
 // (u^2, Transform::Square: smooth through 0, so a damping, spring or gain that the data ask for is
 // never held at zero by a clamp, as max(u, 0) held it: its gradient vanishes for u < 0; the scale
@@ -28,7 +30,7 @@
 // that a fit starts in the basin of the right minimum:
 //   - every parameter that moves a natural frequency starts from a grid over the natural period it
 //     implies, 0.5-2 times the stated one (inertia factors: T ~ sqrt(f I + A), GM: T ~ 1 / sqrt(C)),
-//     or for springs, which the stated model lacks, over natural periods 2-50 T_p and none;
+//     or for springs, which the stated model lacks, over natural periods 0.75-50 T_p and none;
 //   - damping over 0.25-16 % of critical (b_2 through the same equivalent damping);
 //   - heading and time offsets, misalignment and the Kelvin speed over their ranges (their costs
 //     have several minima); the suction gain over 0.1-2.
@@ -55,8 +57,9 @@
 namespace hydrobem::diagnosis {
 
 // value = to_value(transform, u): Linear u; Square u^2; Log exp(u); BoundedLog exp(L tanh(u / L)),
-// L = ln 4 (a factor within (1/4, 4)); BoundedAngle 45 tanh(u / 45) (deg).
-enum class Transform { Linear, Square, Log, BoundedLog, BoundedAngle };
+// L = ln 4 (a factor within (1/4, 4)); BoundedAngle 45 tanh(u / 45) (deg); BoundedFraction
+// 0.5 tanh(u / 0.5) (a channel fraction within (-0.5, 0.5)).
+enum class Transform { Linear, Square, Log, BoundedLog, BoundedAngle, BoundedFraction };
 
 // The transform of each of `cause`'s parameters, in cause_parameters(cause)'s order.
 std::vector<Transform> transforms(Cause cause);
@@ -86,6 +89,7 @@ struct CauseFitSetup {
   Cause cause = Cause::None;
   Eigen::VectorXd scale;                  // of the fitted variables u
   std::vector<bool> fitted;               // per parameter: false holds it at its start value
+  std::vector<bool> first_stage;          // per parameter, or empty: fitted alone first (diagnosis/fit.hpp)
   std::vector<std::vector<double>> grids; // per parameter, starting values of u to try (empty: its start only)
 };
 

@@ -54,7 +54,7 @@ double start_up_time(const Experiment& experiment, const ShipModel& ship) {
     const double damping = h.damping(natural)(j, j) + ship.damping.linear[j] + std::sqrt(8.0 / kPi) * sigma_v * ship.damping.quadratic[j];
     longest = std::max(longest, damping > 0.0 ? 2.0 * inertia / damping : std::numeric_limits<double>::infinity());
   }
-  return std::min(2.0 * longest, 0.25 * shortest);
+  return std::min(4.0 * longest, 0.4 * shortest);
 }
 
 ForwardModelOptions forward_options(const Experiment& experiment, const ShipModel& ship, const DiagnosisOptions& options) {
@@ -117,7 +117,7 @@ std::vector<Eigen::MatrixXd> surrogate_measurement(const ForwardModel& model, co
   for (int r = 0; r < model.runs(); ++r) {
     const Eigen::MatrixXd prediction = model.predict(r, effects).motions;
     const Eigen::Index n = prediction.rows();
-    const Eigen::Index skip = n - static_cast<Eigen::Index>(model.samples_used(r));
+    const Eigen::Index first = model.first_used(r), used = static_cast<Eigen::Index>(model.samples_used(r));
     const auto bins = static_cast<std::size_t>(n / 2 + 1);
     std::vector<std::complex<double>> rotation(bins, 1.0);
     for (std::size_t k = 1; k < bins; ++k) rotation[k] = std::polar(1.0, phase(random));
@@ -126,7 +126,7 @@ std::vector<Eigen::MatrixXd> surrogate_measurement(const ForwardModel& model, co
     for (Mode mode : model.modes()) {
       const int c = index(mode);
       Eigen::VectorXd residual = Eigen::VectorXd::Zero(n);
-      residual.tail(n - skip) = model.measured(r).col(c).tail(n - skip) - remove_linear_trend(prediction.col(c).tail(n - skip));
+      residual.segment(first, used) = model.measured(r).col(c).segment(first, used) - remove_linear_trend(prediction.col(c).segment(first, used));
       ComplexVector spectrum = real_fft(residual, n);
       for (std::size_t k = 0; k < bins; ++k) spectrum[k] *= rotation[k];
       surrogate.col(c) += inverse_real_fft(spectrum, n);
@@ -319,6 +319,25 @@ void revisit(const ForwardModel& model, const DiagnosisOptions& options, BaseMod
   diagnosis.revisits = all;
 }
 
+// With several findings, each finding's parameters are reported as the final model holds them:
+// all its effects fitted jointly on every repeat (one finding's parameters, fitted in its own
+// pass, absorb what a later finding explains: a heading 10 deg off hidden with extra roll damping
+// is fitted as 12.3 deg alone and 10.0 deg beside the damping).
+void report_final_parameters(const ForwardModel& model, const BaseModel& base, Diagnosis& diagnosis) {
+  if (base.all.size() < 2) return;
+  const EffectsFit joint = fit_effects(model, all_runs(model.runs()), base.all, false);
+  Eigen::Index offset = 0;
+  for (const Effect& effect : joint.effects) {
+    const std::vector<CauseParameter>& list = cause_parameters(effect.cause);
+    for (CandidateFit& finding : diagnosis.findings)
+      if (finding.effects.back().cause == effect.cause)
+        for (FittedParameter& p : finding.parameters)
+          for (std::size_t j = 0; j < list.size(); ++j)
+            if (list[j].name == p.name) p.value = effect.parameter(p.name), p.uncertainty = joint.standard_errors[offset + static_cast<Eigen::Index>(j)];
+    offset += static_cast<Eigen::Index>(list.size());
+  }
+}
+
 // `cause`: of the findings kept, the one best supported alone (lowest held-out error as a single
 // cause in the first pass); `alternatives`: the first pass's significant candidates whose held-out
 // errors the repeats cannot tell from its (paired one-sided t of their excess below (b)'s threshold).
@@ -452,6 +471,7 @@ Diagnosis diagnose(const Experiment& experiment, const ShipModel& ship, const Di
   }
   if (progress) progress(total, total, "revisiting the findings");
   revisit(model, options, base, diagnosis);
+  report_final_parameters(model, base, diagnosis);
   name_the_cause(model, options, diagnosis);
   if (progress) progress(total, total, "done");
   diagnosis.extension = base.all;

@@ -13,6 +13,7 @@
 //    A second pass fits every remaining cause on top of the first finding (two causes at once).
 // 4. Revisit: every finding of the final model is tested again against the model without it
 //    (refitted without it, held out the same way); one the others make redundant is dropped.
+//    With several findings, their parameters are reported as the final joint fit holds them.
 //    `cause` is then the finding best supported alone (lowest held-out error of the first pass);
 //    `alternatives` the first pass's significant candidates that the held-out repeats cannot tell
 //    apart from it (paired one-sided t test of their difference below the threshold of (b)).
@@ -42,9 +43,12 @@ struct DiagnosisOptions {
   FrequencyDomainReplayOptions replay;
   MisfitOptions misfit;               // detrend on by default (a free ship drifts)
   // When misfit.skip_start is 0: leave out each record's start, where the replay (at rest before
-  // the record) and the ship (in waves before it) differ: twice the longest e-folding decay time
-  // 2 (M + A)_jj / B_jj of heave, roll and pitch at their natural frequencies (radiation, linear
-  // and linearised quadratic damping), at most a quarter of the shortest record.
+  // the record) and the ship (in waves before it) differ: four times the longest e-folding decay
+  // time 2 (M + A)_jj / B_jj of heave, roll and pitch at their natural frequencies (radiation,
+  // linear and linearised quadratic damping; the start's transient is then down to e^-4 = 2 % of
+  // its amplitude), at most 40 % of the shortest record. A lightly damped roll (1.3 % of critical
+  // at 12.7 s: 2 (M + A) / B = 155 s) needs records of 1800 s to be scored on its steady state:
+  // scored on its transient, the replay's own start-up ringing reads as missing damping.
   bool skip_start_up = true;
   // The noise rule (diagnosis/selection.hpp):
   double significance = 0.05;          // one-sided, before the Bonferroni correction

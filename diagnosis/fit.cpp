@@ -102,30 +102,44 @@ EffectsFit fit_effects(const ForwardModel& model, const std::vector<int>& runs, 
     }
   }
   // The parameters held (CauseFitSetup::fitted false) stay at their start values: the fit moves
-  // the free ones only, v = u[free].
-  std::vector<Eigen::Index> free;
+  // the free ones only, v = u[free]. With `grid_start`, a cause whose setup names a first stage
+  // (viscous damping: b_1 before b_1 and b_2 together, which only fix their combination B_eq and
+  // make a long valley) is fitted in that stage first, from where the whole fit starts.
+  std::vector<Eigen::Index> free, first_stage;
   for (std::size_t i = 0; i < start.size(); ++i) {
     const CauseFitSetup setup = cause_fit_setup(start[i].cause, model);
-    for (std::size_t j = 0; j < setup.fitted.size(); ++j)
-      if (setup.fitted[j]) free.push_back(layout.offsets[i] + static_cast<Eigen::Index>(j));
+    const bool staged = grid_start && i + 1 == start.size() && !setup.first_stage.empty();
+    for (std::size_t j = 0; j < setup.fitted.size(); ++j) {
+      if (!setup.fitted[j]) continue;
+      free.push_back(layout.offsets[i] + static_cast<Eigen::Index>(j));
+      if (!staged || setup.first_stage[j]) first_stage.push_back(free.back());
+    }
   }
   HYDROBEM_VERIFY(!free.empty(), "no parameter to fit");
-  const Eigen::VectorXd held = u;
-  auto expand = [&](const Eigen::VectorXd& v) {
-    Eigen::VectorXd full = held;
-    for (std::size_t k = 0; k < free.size(); ++k) full[free[k]] = v[static_cast<Eigen::Index>(k)];
-    return full;
-  };
-  Eigen::VectorXd v(static_cast<Eigen::Index>(free.size())), v_scale(v.size());
-  for (std::size_t k = 0; k < free.size(); ++k) v[static_cast<Eigen::Index>(k)] = u[free[k]], v_scale[static_cast<Eigen::Index>(k)] = scale[free[k]];
-  const ResidualFunction free_residuals = [&](const Eigen::VectorXd& p) { return residuals(expand(p)); };
   NonlinearFitOptions options;
   options.max_iterations = 40;
   options.tolerance = 1e-7;
   options.difference_step = 1e-4;
-  options.covariance = output == FitOutput::WithUncertainty;
-  const LeastSquaresFit fit = fit_nonlinear_least_squares(free_residuals, v, v_scale, options);
-  const Eigen::VectorXd fitted = expand(fit.parameters);
+  // LM over the variables `which`, the others held at u's values; u takes the result.
+  auto fit_over = [&](const std::vector<Eigen::Index>& which, bool covariance) {
+    const Eigen::VectorXd held = u;
+    auto expand = [&](const Eigen::VectorXd& v) {
+      Eigen::VectorXd full = held;
+      for (std::size_t k = 0; k < which.size(); ++k) full[which[k]] = v[static_cast<Eigen::Index>(k)];
+      return full;
+    };
+    Eigen::VectorXd v(static_cast<Eigen::Index>(which.size())), v_scale(v.size());
+    for (std::size_t k = 0; k < which.size(); ++k)
+      v[static_cast<Eigen::Index>(k)] = u[which[k]], v_scale[static_cast<Eigen::Index>(k)] = scale[which[k]];
+    const ResidualFunction free_residuals = [&](const Eigen::VectorXd& p) { return residuals(expand(p)); };
+    options.covariance = covariance;
+    const LeastSquaresFit fit = fit_nonlinear_least_squares(free_residuals, v, v_scale, options);
+    u = expand(fit.parameters);
+    return fit;
+  };
+  if (first_stage.size() < free.size()) fit_over(first_stage, false);
+  const LeastSquaresFit fit = fit_over(free, output == FitOutput::WithUncertainty);
+  const Eigen::VectorXd fitted = u;
 
   EffectsFit out;
   out.effects = effects_of(layout, fitted);
@@ -142,7 +156,7 @@ EffectsFit fit_effects(const ForwardModel& model, const std::vector<int>& runs, 
     const std::vector<Transform> t = transforms(layout.causes[i]);
     for (std::size_t j = 0; j < t.size(); ++j) {
       const Eigen::Index at = layout.offsets[i] + static_cast<Eigen::Index>(j);
-      out.standard_errors[at] = inflation * u_errors[at] * slope(t[j], fitted[at]);
+      out.standard_errors[at] = inflation * u_errors[at] * std::abs(slope(t[j], fitted[at]));
     }
   }
   return out;

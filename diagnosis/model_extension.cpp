@@ -117,6 +117,35 @@ SmallVector solve_small(const SmallMatrix& a, const SmallVector& b) {
   return a.partialPivLu().solve(b);
 }
 
+// The samples a prediction reaches ahead of its record: the prediction at t needs the gauge record
+// up to t + tau, because the excitation relative to the elevation at the origin is not causal (a
+// long hull meets a wave before its origin does, over about L / (2 c)) and the gauge-to-origin
+// shift e^{ik d} leads it by d / c when the gauge is down-wave. Measured, not estimated: the
+// impulse response h_j of each measured mode (the band's transfer functions `transfer`, inverse
+// FFT over the padded `length`) has its acausal part at the end of the circular array; tau is the
+// least lag beyond which that part holds less than kAcausalEnergy of h_j's energy. The last tau
+// samples of a record miss the waves after it, so the misfit leaves them out.
+constexpr double kAcausalEnergy = 1e-3;
+
+Eigen::Index acausal_span(const std::vector<ComplexVector>& transfer, Eigen::Index length, const std::vector<Mode>& modes) {
+  Eigen::Index span = 0;
+  for (Mode mode : modes) {
+    const Eigen::VectorXd h = inverse_real_fft(transfer[static_cast<std::size_t>(index(mode))], length);
+    const double total = h.squaredNorm();
+    if (!(total > 0.0)) continue;
+    // h at lag -m is h[length - m], m = 1..length/2.
+    double acausal = 0.0;
+    Eigen::Index lag = length / 2;
+    for (Eigen::Index m = length / 2; m >= 1; --m) {
+      acausal += h[length - m] * h[length - m];
+      if (acausal > kAcausalEnergy * total) break;
+      lag = m - 1;
+    }
+    span = std::max(span, lag);
+  }
+  return span;
+}
+
 }  // namespace
 
 void ForwardModelOptions::validate() const {
@@ -124,7 +153,6 @@ void ForwardModelOptions::validate() const {
   require_option(misfit.skip_start >= 0.0 && std::isfinite(misfit.skip_start), "misfit.skip_start", misfit.skip_start,
                  "must be >= 0 s");
   if (heading_deg) require_option(std::isfinite(*heading_deg), "heading_deg", *heading_deg, "must be finite");
-  require_option(wave_band_factor >= 0.0 && std::isfinite(wave_band_factor), "wave_band_factor", wave_band_factor, "must be >= 0");
   require_option(relaxation > 0.0 && relaxation <= 1.0, "relaxation", relaxation, "must be in (0, 1]");
 }
 
@@ -239,11 +267,12 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     if (g.gauge.elevation.size() < 4) throw InputError(run.record.file.string(), 1, "t_s", "a run needs at least 4 samples");
     const Eigen::Index length = padded_length(g.gauge.elevation.size());
     g.eta = real_fft(g.gauge.elevation.array() - g.gauge.elevation.mean(), length);
-    if (options.wave_band_factor > 0.0) {
-      g.band = experiments::wave_band(g.eta, options.wave_band_factor);
+    const double padding = static_cast<double>(length) / static_cast<double>(g.gauge.elevation.size());
+    if (options.replay.wave_band_factor > 0.0) {
+      g.band = experiments::wave_band(g.eta, padding, options.replay.wave_band_factor);
     } else {
       g.band.first = 1, g.band.last = g.eta.size() - 1;
-      g.band.noise_density = experiments::noise_density(g.eta);
+      g.band.noise_density = experiments::noise_density(g.eta, padding);
     }
     gauged.push_back(std::move(g));
   }
@@ -283,21 +312,25 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     prepared->grid = grids.at({length, gauge.step});
     const Grid& grid = *prepared->grid;
     const experiments::WaveBand& band = gauged[r].band;
-    const std::size_t count = std::min(grid.omega.size(), band.last + 1);
+    const std::size_t count = std::min(grid.omega.size(), band.last + 1), from = std::max<std::size_t>(1, band.first / 2);
     prepared->eta.assign(grid.omega.size(), 0.0);
-    for (std::size_t k = band.first; k < count; ++k) prepared->eta[k] = gauged[r].eta[k];
+    for (std::size_t k = from; k < count; ++k) prepared->eta[k] = experiments::band_weight(k, band) * gauged[r].eta[k];
     prepared->band_first = band.first, prepared->band_last = count > 0 ? count - 1 : 0;
     prepared->wave_force.assign(grid.omega.size(), Vector6cd::Zero());
     const double beta = prepared->heading_deg * kDeg;
     const double distance = gauge.x * std::cos(beta) + gauge.y * std::sin(beta);
     // The stated model's response to the gauge's elevation, |H_j|^2 summed over the band (noise_floor).
     Vector6d response_power = Vector6d::Zero();
-    for (std::size_t k = band.first; k < count; ++k) {
+    std::vector<ComplexVector> transfer(6, ComplexVector(static_cast<std::size_t>(length / 2 + 1), 0.0));
+    for (std::size_t k = from; k < count; ++k) {
       const Vector6cd per_elevation = h.excitation->at(grid.omega[k], heading_in_table(h.table.heading_deg, prepared->heading_deg)) *
                                       std::polar(1.0, grid.wavenumber[k] * distance);
       prepared->wave_force[k] = per_elevation * prepared->eta[k];
-      response_power += (grid.inverse[k] * per_elevation).cwiseAbs2();
+      const Vector6cd h_k = experiments::band_weight(k, band) * (grid.inverse[k] * per_elevation);
+      response_power += h_k.cwiseAbs2();
+      for (int j = 0; j < 6; ++j) transfer[static_cast<std::size_t>(j)][k] = h_k[j];
     }
+    const Eigen::Index end_skip = std::min<Eigen::Index>(acausal_span(transfer, length, modes_), prepared->samples / 6);
     prepared->gauge_noise_response =
         response_power * (2.0 / static_cast<double>(length)) * (band.noise_density / static_cast<double>(prepared->samples));
     std::optional<Eigen::MatrixXd> force;
@@ -313,6 +346,7 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     runs_.push_back(prepared);
     skip_.push_back(std::min<Eigen::Index>(static_cast<Eigen::Index>(std::ceil(options.misfit.skip_start / gauge.step - 1e-9)),
                                            prepared->samples - 4));
+    skip_end_.push_back(std::min<Eigen::Index>(end_skip, prepared->samples - skip_.back() - 4));
   }
   std::vector<Eigen::MatrixXd> measured;
   for (const Run& run : experiment.runs) {
@@ -322,13 +356,15 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
   }
   for (std::size_t r = 0; r < measured.size(); ++r) {
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(measured[r].rows(), 6);
-    for (Mode mode : modes_) m.col(index(mode)).tail(m.rows() - skip_[r]) = detrended(measured[r].col(index(mode)), skip_[r]);
+    const Eigen::Index n = m.rows() - skip_[r] - skip_end_[r];
+    for (Mode mode : modes_) m.col(index(mode)).segment(skip_[r], n) = detrended(measured[r].col(index(mode)), static_cast<int>(r));
     std::vector<double> floor;
-    const Eigen::Index n = m.rows() - skip_[r];
     for (Mode mode : modes_) {
-      const Eigen::VectorXd used = m.col(index(mode)).tail(n);
+      const Eigen::VectorXd used = m.col(index(mode)).segment(skip_[r], n);
       const double variance = used.squaredNorm() / static_cast<double>(n);
-      const double motion_noise = experiments::noise_density(real_fft(used, padded_length(n))) / static_cast<double>(n);
+      const double motion_noise =
+          experiments::noise_density(real_fft(used, padded_length(n)), static_cast<double>(padded_length(n)) / static_cast<double>(n)) /
+          static_cast<double>(n);
       const double total = motion_noise + runs_[r]->gauge_noise_response[index(mode)];
       floor.push_back(variance > 0.0 ? std::sqrt(total / variance) : 0.0);
     }
@@ -343,15 +379,19 @@ FrequencyBand ForwardModel::wave_band(int run) const {
   return {p.grid->omega[p.band_first], p.grid->omega[p.band_last]};
 }
 
-Eigen::VectorXd ForwardModel::detrended(const Eigen::VectorXd& x, Eigen::Index skip) const {
-  const Eigen::VectorXd tail = x.tail(x.size() - skip);
-  if (options_.misfit.detrend) return remove_linear_trend(tail);
-  return tail.array() - tail.mean();
+Eigen::VectorXd ForwardModel::detrended(const Eigen::VectorXd& x, int run) const {
+  const auto r = static_cast<std::size_t>(run);
+  const Eigen::VectorXd used = x.segment(skip_[r], x.size() - skip_[r] - skip_end_[r]);
+  if (options_.misfit.detrend) return remove_linear_trend(used);
+  return used.array() - used.mean();
 }
 
 double ForwardModel::samples_used(int run) const {
-  return static_cast<double>(runs_[static_cast<std::size_t>(run)]->samples - skip_[static_cast<std::size_t>(run)]);
+  const auto r = static_cast<std::size_t>(run);
+  return static_cast<double>(runs_[r]->samples - skip_[r] - skip_end_[r]);
 }
+
+Eigen::Index ForwardModel::first_used(int run) const { return skip_[static_cast<std::size_t>(run)]; }
 
 Eigen::Index ForwardModel::residual_count(int run) const {
   return static_cast<Eigen::Index>(modes_.size()) * static_cast<Eigen::Index>(samples_used(run));
@@ -365,7 +405,8 @@ ForwardModel ForwardModel::with_measured(const std::vector<Eigen::MatrixXd>& mea
   for (std::size_t r = 0; r < runs_.size(); ++r) {
     HYDROBEM_VERIFY(measured[r].rows() == runs_[r]->samples && measured[r].cols() == 6, "measured record " << r << " has the wrong shape");
     for (Mode mode : modes_)
-      copy.measured_[r].col(index(mode)).tail(measured[r].rows() - skip_[r]) = detrended(measured[r].col(index(mode)), skip_[r]);
+      copy.measured_[r].col(index(mode)).segment(skip_[r], static_cast<Eigen::Index>(samples_used(static_cast<int>(r)))) =
+          detrended(measured[r].col(index(mode)), static_cast<int>(r));
   }
   return copy;
 }
@@ -578,13 +619,13 @@ ReplayResult ForwardModel::predict(int run, const std::vector<Effect>& effects) 
 
 void ForwardModel::residuals(int run, const std::vector<Effect>& effects, Eigen::VectorXd& out, Eigen::Index offset) const {
   const Eigen::MatrixXd simulated = motions(run, effects, nullptr);
-  const Eigen::Index skip = skip_[static_cast<std::size_t>(run)], n = simulated.rows() - skip;
+  const Eigen::Index skip = skip_[static_cast<std::size_t>(run)], n = static_cast<Eigen::Index>(samples_used(run));
   const Eigen::MatrixXd& m = measured_[static_cast<std::size_t>(run)];
   for (Mode mode : modes_) {
     const int c = index(mode);
-    const double rms = std::sqrt(m.col(c).tail(n).squaredNorm() / static_cast<double>(n));
+    const double rms = std::sqrt(m.col(c).segment(skip, n).squaredNorm() / static_cast<double>(n));
     const double scale = rms > 0.0 ? 1.0 / (rms * std::sqrt(static_cast<double>(n))) : 0.0;
-    out.segment(offset, n) = (detrended(simulated.col(c), skip) - m.col(c).tail(n)) * scale;
+    out.segment(offset, n) = (detrended(simulated.col(c), run) - m.col(c).segment(skip, n)) * scale;
     offset += n;
   }
 }

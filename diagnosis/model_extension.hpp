@@ -19,10 +19,13 @@
 //              B_eq = sqrt(8/pi) sigma_v B_2 the stochastic linearisation of the quadratic damping,
 //              per run, iterated exactly as replay_frequency_domain iterates it)
 //   xi(w)    = Z(w)^{-1} F(w), transformed back, cut to the record, then apply_to_sensors.
+// The gauge's bins enter only within its wave band (experiments/wave_band.hpp, faded in over the
+// octave below it), as replay_frequency_domain takes them.
 // With no effects the prediction equals replay_frequency_domain's to rounding.
 //
 // Residuals: per run and measured mode, (s - m) / (rms(m) sqrt(n)) over the samples after
-// misfit.skip_start, s and m detrended (each its own least-squares line when misfit.detrend), so
+// misfit.skip_start and before the record's end that the prediction cannot reach (first_used),
+// s and m detrended (each its own least-squares line when misfit.detrend), so
 // that their sum of squares over one run and mode is that mode's NRMSE^2: every mode weighs the
 // same, whatever its unit or size.
 #include <memory>
@@ -48,11 +51,9 @@ struct ForwardModelOptions {
   std::optional<double> heading_deg;  // default: each run's heading_deg
   FrequencyDomainReplayOptions replay;
   MisfitOptions misfit;
-  // The bins that force the model: those of the gauge's wave band (experiments/wave_band.hpp:
-  // where its smoothed spectrum exceeds this factor times its noise floor), up to the table's last
-  // frequency; outside it the gauge carries only noise, and noise must drive nothing. 0 forces
-  // with every bin up to the table's last frequency, as the replay does.
-  double wave_band_factor = 10.0;
+  // The bins that force the model: replay.wave_band_factor's wave band of each gauge record
+  // (experiments/replay.hpp), up to the table's last frequency; outside it the gauge carries only
+  // noise, and noise must drive nothing.
   // The linearisation's fixed-point step: B_eq <- B_eq^(1-r) B_next^r per mode. 1 is the plain
   // iteration of replay_frequency_domain; near resonance sigma_v ~ 1 / B_eq makes it crawl, and
   // r = 0.5 (the geometric mean) lands there in one step.
@@ -90,7 +91,10 @@ class ForwardModel {
   int runs() const { return static_cast<int>(runs_.size()); }
   const std::vector<Mode>& modes() const { return modes_; }  // the measured modes (every run has them)
   const ShipModel& ship() const { return ship_; }
-  double samples_used(int run) const;                        // samples after skip_start
+  double samples_used(int run) const;                        // samples after skip_start, before the record's end
+  Eigen::Index first_used(int run) const;                    // the first of them
+  // (The record's end: the samples whose prediction needs waves after the record, measured from
+  // the stated model's acausal response span, at most a sixth of the record.)
 
   // Whether the experiment has what the cause needs; when not, `why_not` says what is missing.
   bool applicable(Cause cause, std::string& why_not) const;
@@ -137,7 +141,7 @@ class ForwardModel {
   std::vector<Vector6cd> responses(const Grid& grid, Eigen::Index samples, const std::vector<Vector6cd>& force,
                                    const ModelChange& change, std::vector<std::string>* warnings) const;
   Eigen::MatrixXd motions(int run, const std::vector<Effect>& effects, std::vector<std::string>* warnings) const;
-  Eigen::VectorXd detrended(const Eigen::VectorXd& x, Eigen::Index skip) const;
+  Eigen::VectorXd detrended(const Eigen::VectorXd& x, int run) const;  // the used samples of `run`
 
   ShipModel ship_;
   ForwardModelOptions options_;
@@ -146,7 +150,7 @@ class ForwardModel {
   std::vector<Mode> modes_;
   std::vector<std::shared_ptr<const PreparedRun>> runs_;
   std::vector<Eigen::MatrixXd> measured_;  // detrended (whole record), samples x 6
-  std::vector<Eigen::Index> skip_;
+  std::vector<Eigen::Index> skip_, skip_end_;
   std::vector<std::vector<double>> noise_floor_;  // per run, per measured mode
   std::vector<std::string> notes_;
 };

@@ -65,9 +65,13 @@ LeastSquaresFit fit_nonlinear_least_squares(const ResidualFunction& residuals, c
     const Eigen::VectorXd gradient = jacobian.transpose() * r;
     bool improved = false;
     Eigen::VectorXd step;
+    // Marquardt's damping lambda diag(J'J), each diagonal entry floored at 1e-6 of the largest: a
+    // parameter the residuals hardly feel (a u^2 variable near u = 0) would otherwise be left
+    // undamped, its step gradient / diag(J'J) huge whatever lambda, and every trial refused.
+    const double floor = 1e-6 * std::max(normal.diagonal().maxCoeff(), 1e-300);
     for (int attempt = 0; attempt < 30 && !improved; ++attempt) {
       Eigen::MatrixXd damped = normal;
-      damped.diagonal() += lambda * normal.diagonal().cwiseMax(1e-300);
+      damped.diagonal() += lambda * normal.diagonal().cwiseMax(floor);
       step = -damped.ldlt().solve(gradient);
       const Eigen::VectorXd trial = p + step;
       const Eigen::VectorXd r_trial = residuals(trial);

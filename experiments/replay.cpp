@@ -8,6 +8,7 @@
 #include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "experiments/spectral.hpp"
+#include "experiments/wave_band.hpp"
 
 namespace hydrobem::experiments {
 namespace {
@@ -45,6 +46,8 @@ void TimeDomainReplayOptions::validate() const {
 void FrequencyDomainReplayOptions::validate() const {
   if (max_iterations < 1) throw InputError("", 0, "max_iterations", "must be >= 1, is " + std::to_string(max_iterations));
   if (!(tolerance > 0.0)) throw InputError("", 0, "tolerance", "must be > 0, is " + std::to_string(tolerance));
+  if (!(wave_band_factor >= 0.0) || !std::isfinite(wave_band_factor))
+    throw InputError("", 0, "wave_band_factor", "must be >= 0, is " + std::to_string(wave_band_factor));
 }
 
 ReplayResult replay_time_domain(const ShipModel& ship, const GaugeRecord& gauge, double heading_deg,
@@ -94,17 +97,22 @@ ReplayResult replay_frequency_domain(const ShipModel& ship, const GaugeRecord& g
   const ComplexVector eta = real_fft(gauge.elevation.array() - gauge.elevation.mean(), length);
   const double distance = gauge_distance(gauge, heading_deg);
   const auto bins = static_cast<Eigen::Index>(eta.size());
+  WaveBand band;
+  band.first = 1, band.last = eta.size() - 1;
+  if (options.wave_band_factor > 0.0)
+    band = wave_band(eta, static_cast<double>(length) / static_cast<double>(n), options.wave_band_factor);
 
-  // Per bin: the wave at the origin times the excitation, and the impedance without B_eq.
+  // Per bin of the band: the wave at the origin times the excitation, and the impedance without B_eq.
   std::vector<Vector6cd> force(static_cast<std::size_t>(bins), Vector6cd::Zero());
   std::vector<Matrix6cd> impedance(static_cast<std::size_t>(bins), Matrix6cd::Identity());
   std::vector<double> omega(static_cast<std::size_t>(bins), 0.0);
   for (Eigen::Index k = 1; k < bins; ++k) {
     const double w = bin_frequency(k, length, gauge.step);
     omega[static_cast<std::size_t>(k)] = w;
-    if (w > h.excitation->omega_max()) continue;
+    const double weight = band_weight(static_cast<std::size_t>(k), band);
+    if (w > h.excitation->omega_max() || weight == 0.0) continue;
     const double wavenumber = core::wave_number(w, h.table.depth, h.table.g);
-    force[static_cast<std::size_t>(k)] = h.excitation->at(w, heading_deg) * std::polar(1.0, wavenumber * distance) * eta[static_cast<std::size_t>(k)];
+    force[static_cast<std::size_t>(k)] = weight * h.excitation->at(w, heading_deg) * std::polar(1.0, wavenumber * distance) * eta[static_cast<std::size_t>(k)];
     impedance[static_cast<std::size_t>(k)] = ship.impedance(w, options.radiation);
   }
 

@@ -22,7 +22,10 @@
 //   B_eq = sqrt(8/pi) sigma_v B_2 (Borgman 1969; e.g. Journee & Massie 2001, sec. 6.3.2), with
 //   sigma_v the replayed velocity's standard deviation, iterated to a fixed point.
 // The DC bin and bins above the table's last frequency are set to zero; the record's mean is
-// removed (a gauge's offset is not a wave).
+// removed (a gauge's offset is not a wave). The frequency-domain replay is forced only within the
+// gauge's wave band (experiments/wave_band.hpp: where its spectrum stands `wave_band_factor`
+// times above its noise floor): outside it the record holds noise and the leakage of a finite
+// record, which a free ship's surge, sway and yaw (no restoring: 1/w^2) would turn into drift.
 #include <string>
 #include <vector>
 
@@ -58,6 +61,7 @@ ReplayResult replay_time_domain(const ShipModel& ship, const GaugeRecord& gauge,
 
 struct FrequencyDomainReplayOptions {
   RadiationModel radiation = RadiationModel::Table;
+  double wave_band_factor = 10.0;  // 0: every bin up to the table's last frequency
   bool linearise_quadratic = true;
   int max_iterations = 50;         // of the equivalent linearisation
   double tolerance = 1e-6;         // relative change of B_eq

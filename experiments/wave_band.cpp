@@ -1,6 +1,8 @@
 #include "experiments/wave_band.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace hydrobem::experiments {
@@ -26,21 +28,27 @@ std::vector<double> smoothed_periodogram(const ComplexVector& bins, std::size_t 
   return out;
 }
 
-double noise_density(const ComplexVector& bins, std::size_t smoothing) {
+double noise_density(const ComplexVector& bins, double padding, std::size_t smoothing) {
   if (bins.size() < 2) return 0.0;
   if (smoothing == 0) smoothing = default_smoothing(bins.size());
   std::vector<double> p = smoothed_periodogram(bins, smoothing);
   p.erase(p.begin());
   const auto decile = p.begin() + static_cast<std::ptrdiff_t>(p.size() / 10);
   std::nth_element(p.begin(), decile, p.end());
-  return *decile;
+  // The decile of a chi-square of nu degrees of freedom over nu lies near 1 - 1.2816 sqrt(2 / nu)
+  // (normal approximation; 1.2816 the standard normal's 0.9 quantile): the smoothed noise
+  // periodogram's nu = 2 smoothing / padding (2 per independent bin; zero padding to `padding`
+  // times the record makes that many neighbouring bins dependent). Divided by it, the decile
+  // estimates the mean density.
+  const double nu = 2.0 * static_cast<double>(smoothing) / std::max(padding, 1.0);
+  return *decile / std::max(0.5, 1.0 - 1.2816 * std::sqrt(2.0 / nu));
 }
 
-WaveBand wave_band(const ComplexVector& bins, double factor, std::size_t smoothing) {
+WaveBand wave_band(const ComplexVector& bins, double padding, double factor, std::size_t smoothing) {
   WaveBand band;
   if (bins.size() < 2) return band;
   if (smoothing == 0) smoothing = default_smoothing(bins.size());
-  band.noise_density = noise_density(bins, smoothing);
+  band.noise_density = noise_density(bins, padding, smoothing);
   const std::vector<double> p = smoothed_periodogram(bins, smoothing);
   const double threshold = factor * band.noise_density;
   for (std::size_t k = 1; k < p.size(); ++k)
@@ -48,7 +56,28 @@ WaveBand wave_band(const ComplexVector& bins, double factor, std::size_t smoothi
       if (band.last < band.first) band.first = k;
       band.last = k;
     }
+  if (band.last < band.first) return band;
+  // Inside the variance's quantiles q and 1 - q.
+  double total = 0.0;
+  for (std::size_t k = 1; k < bins.size(); ++k) total += std::norm(bins[k]);
+  double below = 0.0;
+  std::size_t low = 1, high = bins.size() - 1;
+  for (std::size_t k = 1; k < bins.size(); ++k) {
+    below += std::norm(bins[k]);
+    if (below < kBandVarianceQuantile * total) low = k + 1;
+    if (below <= (1.0 - kBandVarianceQuantile) * total) high = k + 1;
+  }
+  band.first = std::max(band.first, low);
+  band.last = std::min(band.last, std::min(high, bins.size() - 1));
   return band;
+}
+
+double band_weight(std::size_t k, const WaveBand& band) {
+  if (band.last < band.first || k > band.last) return 0.0;
+  if (k >= band.first) return 1.0;
+  const std::size_t from = band.first / 2;
+  if (k < from || band.first == from) return 0.0;
+  return std::pow(std::sin(0.5 * std::numbers::pi * static_cast<double>(k - from) / static_cast<double>(band.first - from)), 2);
 }
 
 }  // namespace hydrobem::experiments

@@ -80,8 +80,7 @@ constexpr double kSameAsReplay = 1e-10;
 TEST(ForwardModel, WithoutEffectsEqualsTheFrequencyDomainReplay) {
   const ShipModel ship = damped_fpso();
   const Experiment e = wave_experiment(1, 300.0, 0.5, 3);
-  ForwardModelOptions options;
-  options.wave_band_factor = 0.0;  // every bin, as the replay
+  ForwardModelOptions options;  // the replay's options, wave band included
   const ForwardModel model(ship, e, options);
   const experiments::Run& run = e.runs.front();
   const GaugeRecord gauge{run.record.gauge("S1"), run.record.step, 0.0, -80.0};
@@ -97,9 +96,7 @@ TEST(ForwardModel, ModelCausesEqualTheReplayOfTheModifiedShip) {
   const std::vector<Effect> effects = {Effect{Cause::GmError, {{"gm_change_m", 0.5}}},
                                        Effect{Cause::InertiaError, {{"roll_inertia_factor", 1.2}}},
                                        Effect{Cause::ViscousRollDamping, {{"b44_linear", 3e8}}}};
-  ForwardModelOptions every_bin;
-  every_bin.wave_band_factor = 0.0;
-  const ForwardModel model(ship, e, every_bin);
+  const ForwardModel model(ship, e);  // forced within the gauge's wave band, as the replay
   const experiments::Run& run = e.runs.front();
   const GaugeRecord gauge{run.record.gauge("S1"), run.record.step, 0.0, -80.0};
   const ReplayResult replay = replay_frequency_domain(apply_to_model(ship, effects), gauge, 150.0);
@@ -112,9 +109,7 @@ TEST(ForwardModel, ModelCausesEqualTheReplayOfTheModifiedShip) {
 TEST(ForwardModel, HeadingOffsetEqualsTheReplayAtTheTurnedHeading) {
   const ShipModel ship = damped_fpso();
   const Experiment e = wave_experiment(1, 300.0, 0.5, 5);
-  ForwardModelOptions every_bin;
-  every_bin.wave_band_factor = 0.0;
-  const ForwardModel model(ship, e, every_bin);
+  const ForwardModel model(ship, e);  // forced within the gauge's wave band, as the replay
   const experiments::Run& run = e.runs.front();
   const GaugeRecord gauge{run.record.gauge("S1"), run.record.step, 0.0, -80.0};
   const ReplayResult replay = replay_frequency_domain(ship, gauge, 162.0);
@@ -203,8 +198,12 @@ TEST(BoundReached, FlagsFactorsWithinOnePercentOfAQuarterOrFourOnly) {
   EXPECT_EQ(bound_reached(Transform::BoundedLog, 0.2510), 0.25);
   EXPECT_FALSE(bound_reached(Transform::BoundedLog, 3.95).has_value());
   EXPECT_FALSE(bound_reached(Transform::BoundedLog, 1.15).has_value());
-  // Clamped at the neutral 0 (no damping added), or unbounded: never at a bound.
+  // A square at the neutral 0 (no damping added), or unbounded: never at a bound.
   EXPECT_FALSE(bound_reached(Transform::Square, 0.0).has_value());
+  // u^2 is smooth through 0: its slope is 2u, never a clamp's 0 on one side.
+  EXPECT_EQ(to_value(Transform::Square, -3.0), 9.0);
+  EXPECT_EQ(slope(Transform::Square, -3.0), -6.0);
+  EXPECT_EQ(to_fitted(Transform::Square, 9.0), 3.0);
   EXPECT_FALSE(bound_reached(Transform::Log, 1e6).has_value());
   // Of an effect: only its bounded parameters, by name.
   const std::vector<ParameterAtBound> inertia =
@@ -223,8 +222,14 @@ TEST(BoundReached, KeepsAMisalignmentWithinFortyFiveDegreesAndFlagsItsEdges) {
   EXPECT_EQ(bound_reached(Transform::BoundedAngle, 44.6), 45.0);
   EXPECT_FALSE(bound_reached(Transform::BoundedAngle, 44.4).has_value());
   EXPECT_FALSE(bound_reached(Transform::BoundedAngle, -10.0).has_value());
-  ASSERT_EQ(transforms(Cause::SensorMisalignment).size(), 1u);
+  // The angle first, then the four channel fractions, unbounded.
+  ASSERT_EQ(transforms(Cause::SensorMisalignment).size(), 5u);
   EXPECT_EQ(transforms(Cause::SensorMisalignment).front(), Transform::BoundedAngle);
+  EXPECT_EQ(transforms(Cause::SensorMisalignment).back(), Transform::BoundedFraction);
+  // BoundedFraction: 0.5 tanh(u / 0.5), at its bound beyond 0.495.
+  EXPECT_LT(to_value(Transform::BoundedFraction, 1e3), 0.5 + 1e-12);
+  EXPECT_EQ(bound_reached(Transform::BoundedFraction, -0.497), -0.5);
+  EXPECT_FALSE(bound_reached(Transform::BoundedFraction, 0.3).has_value());
 }
 
 // The fit of each cause alone on its own forward model's data, 3 % noise: the parameter comes
