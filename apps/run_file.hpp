@@ -49,6 +49,7 @@
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mass_properties.hpp"
 #include "meshes/mesh_operations.hpp"
+#include "rao/body_frame.hpp"
 
 namespace hydrobem::app {
 
@@ -75,6 +76,13 @@ struct MeshSpec {
   GeneratorDimensions dimensions;
   meshes::TransformOptions transform;
   bool use_symmetry = true;
+  // A mesh in the body's own coordinates, put in place as WAMIT's XBODY does (set by the WAMIT
+  // route, apps/run_from_wamit.hpp): the lid is recognised after placing (meshes::place_body),
+  // the coefficients are about the body origin in body axes (rao/body_frame.hpp) and the mass
+  // properties are in body coordinates. Not combined with `transform`.
+  std::optional<rao::BodyFrame> body_frame;
+  bool lid_in_file = false;   // the file holds its lid panels (WAMIT IRR = 1)
+  std::string position_key;   // where the position was given, named when it is refused
 };
 
 // Mass properties as given; what is absent is filled in by the pipeline (rho V, the preset).

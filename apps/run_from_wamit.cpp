@@ -54,7 +54,6 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
     reject("IRR", std::to_string(p.irr) + " is not supported (0, 1 or 3)");
   }
   const rao::PotBody& body = pot.bodies.front();
-  if (body.xbody[3] != 0.0) reject("XBODY(4)", "a body heading other than 0 is not supported");
   for (int mode = 0; mode < 6; ++mode) {
     if (body.imode[mode] != 1) {
       reject("IMODE(" + std::to_string(mode + 1) + ")", "fixed modes are not supported (all 1)");
@@ -66,7 +65,10 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   spec.title = pot.title;
   spec.mesh.file = find_ignoring_case(set.folder, body.gdf);
   if (!fs::exists(*spec.mesh.file)) reject("GDF", "no such file: " + spec.mesh.file->string());
-  spec.mesh.transform.translation = {body.xbody[0], body.xbody[1], body.xbody[2]};
+  // The .gdf is in body coordinates; XBODY puts the body in place (rao/body_frame.hpp).
+  spec.mesh.body_frame = rao::BodyFrame{{body.xbody[0], body.xbody[1], body.xbody[2]}, body.xbody[3]};
+  spec.mesh.position_key = "XBODY(1-4)";
+  spec.mesh.lid_in_file = p.irr == 1;
   spec.g = meshes::read_gdf(spec.mesh.file->string()).gravity;
   spec.depth = pot.water_depth();
 

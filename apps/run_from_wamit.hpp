@@ -5,9 +5,13 @@
 //
 //   .pot  HBOT -> depth; PER (units per IPERIN, .cfg) -> omega, PER = 0 / < 0 -> the limits;
 //         BETA -> headings; the one body's .gdf (looked up case-insensitively beside the .pot, as
-//         WAMIT on Windows finds it) moved by XBODY (x, y, z)
-//   .cfg  IRR: 0 no lid, 1 the lid panels of the .gdf, 3 a generated lid; NUMHDR -> header line
-//   .frc  IALTFRC = 1: VCG and the radii of gyration XPRDCT about the origin, mass = rho V;
+//         WAMIT on Windows finds it), in body coordinates, put in place by XBODY (origin x, y, z
+//         and heading): coefficients about the body origin in body axes, as WAMIT gives them
+//         (rao/body_frame.hpp); a placement that makes no sense is refused
+//         (meshes/placement_checks.hpp)
+//   .cfg  IRR: 0 no lid, 1 the lid panels of the .gdf (those in the free surface once the body
+//         is placed), 3 a generated lid; NUMHDR -> header line
+//   .frc  IALTFRC = 1: VCG and the radii of gyration XPRDCT about the body origin, mass = rho V;
 //         IALTFRC = 2: RHO, XCG, the mass matrix and the external damping and stiffness
 //   .gdf  GRAV -> g, ULEN -> the length scale of the output files
 //
@@ -15,8 +19,8 @@
 // `output_folder`. Hydrostatics use WAMIT's one-point-per-panel rule so that .hst matches
 // WAMIT's. rho is the .frc's RHO, else 1025 kg/m^3 (WAMIT's non-dimensional files do not depend on
 // it). What hydrobem cannot run as WAMIT would is an InputError naming the file and the WAMIT
-// parameter: several bodies, higher-order panels (ILOWHI = 1), fixed modes (IMODE = 0), a body
-// heading XBODY(4) != 0, IRR other than 0, 1, 3.
+// parameter: several bodies, higher-order panels (ILOWHI = 1), fixed modes (IMODE = 0), IRR
+// other than 0, 1, 3.
 #include <filesystem>
 
 #include "apps/run_file.hpp"

@@ -13,12 +13,14 @@
 #include "meshes/generators.hpp"
 #include "meshes/mesh_io.hpp"
 #include "meshes/mesh_quality.hpp"
+#include "meshes/placement_checks.hpp"
 #include "meshes/tanker_hull.hpp"
 #include "panel/boundary_surface.hpp"
 #include "panel/field_points.hpp"
 #include "panel/mean_drift.hpp"
 #include "panel/mesh_resolution.hpp"
 #include "panel/source_formulation.hpp"
+#include "rao/body_frame.hpp"
 #include "rao/csv_tables.hpp"
 #include "rao/netcdf_dataset.hpp"
 #include "rao/plots.hpp"
@@ -230,13 +232,50 @@ rao::WamitOutInfo wamit_out_info(const RunSpec& spec, const RunResult& result) {
   return info;
 }
 
+std::string position_text(const rao::BodyFrame& frame) {
+  std::ostringstream text;
+  text.precision(6);
+  text << "(" << frame.origin.x() << ", " << frame.origin.y() << ", " << frame.origin.z()
+       << ") m with heading " << frame.heading_deg << " deg";
+  return text.str();
+}
+
+[[noreturn]] void reject_placement(const RunSpec& spec, const std::string& problem) {
+  throw InputError(spec.source.string(), 0, spec.mesh.position_key,
+                   "the body placed at " + position_text(*spec.mesh.body_frame) +
+                       " makes no sense, so nothing was solved: " + problem);
+}
+
+// The run states the body's mass (else it is rho V and floats by construction).
+bool states_mass(const RunSpec& spec) {
+  return spec.mass.mass.has_value() || spec.mass.mass_matrix.has_value();
+}
+
+// External stiffness in heave (a mooring or tendons) may hold a body whose mass is not rho V.
+bool held_in_heave(const RunSpec& spec) {
+  return spec.external_stiffness.size() > 0 && spec.external_stiffness(2, 2) != 0.0;
+}
+
 }  // namespace
 
 BuiltMesh build_mesh(const RunSpec& spec) {
   BuiltMesh built;
   built.mesh = spec.mesh.file ? meshes::read_mesh(spec.mesh.file->string())
                               : generate(spec.mesh, built.preset_mass);
-  if (!spec.mesh.transform.is_identity()) {
+  if (spec.mesh.body_frame) {
+    if (!spec.mesh.transform.is_identity()) {
+      throw InputError(spec.source.string(), 0, "mesh.transform",
+                       "a body placed by its own position is not transformed as well");
+    }
+    const rao::BodyFrame& frame = *spec.mesh.body_frame;
+    meshes::TransformOptions level;
+    level.translation = {0.0, 0.0, frame.origin.z()};
+    built.body_axes = meshes::place_body(built.mesh, level);
+    meshes::TransformOptions placement;
+    placement.heading_deg = frame.heading_deg;
+    placement.translation = frame.origin;
+    built.mesh = meshes::place_body(built.mesh, placement);
+  } else if (!spec.mesh.transform.is_identity()) {
     built.mesh = meshes::transform(built.mesh, spec.mesh.transform);
   }
   return built;
@@ -246,6 +285,12 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   RunResult result;
   BuiltMesh built = build_mesh(spec);
   result.mesh = std::move(built.mesh);
+  const std::optional<rao::BodyFrame>& frame = spec.mesh.body_frame;
+  if (frame) {
+    if (auto problem = meshes::wetted_surface_problem(result.mesh, spec.mesh.lid_in_file)) {
+      reject_placement(spec, *problem);
+    }
+  }
   const meshes::QualityReport quality = meshes::require_solvable(result.mesh);
   result.warnings = quality.warnings;
 
@@ -254,8 +299,15 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   hs_options.g = spec.g;
   hs_options.mass = mass_properties(spec, built.preset_mass);
   hs_options.integration = spec.hydrostatics;
-  result.hydrostatics = meshes::compute_hydrostatics(result.mesh, hs_options);
+  if (frame) hs_options.reference = Eigen::Vector3d(0.0, 0.0, frame->origin.z());
+  result.hydrostatics =
+      meshes::compute_hydrostatics(built.body_axes ? *built.body_axes : result.mesh, hs_options);
   for (const auto& w : result.hydrostatics.warnings) result.warnings.push_back(w);
+  if (frame && states_mass(spec) && !held_in_heave(spec)) {
+    if (auto problem = meshes::equilibrium_problem(result.hydrostatics)) {
+      reject_placement(spec, *problem);
+    }
+  }
 
   panel::SolverOptions options;
   options.rho = spec.rho;
@@ -290,6 +342,8 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   result.failed = sweep.failed;
 
   result.database = to_database(spec, result.mesh, sweep, result.hydrostatics);
+  const bool global_frame = !frame || frame->is_global();
+  if (!global_frame) rao::express_in_body_frame(result.database, *frame);
   if (result.database.frequency_count() > 0) {
     rao::MotionModel model;
     model.external_damping = spec.external_damping;
@@ -297,8 +351,14 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
     model.quadratic_damping = spec.quadratic_damping;
     model.wave_amplitude = spec.wave_amplitude;
     result.raos = rao::compute_raos(result.database, model);
-    if (spec.mean_drift) add_mean_drift(surface, sweep, options, result.database);
-    if (!spec.field_points.empty()) {
+    if (!global_frame && (spec.mean_drift || !spec.field_points.empty())) {
+      result.warnings.push_back(
+          "the mean drift and the field points are computed for a body at the global origin "
+          "only: not computed for this body, placed at " + position_text(*frame));
+    } else if (spec.mean_drift) {
+      add_mean_drift(surface, sweep, options, result.database);
+    }
+    if (global_frame && !spec.field_points.empty()) {
       result.field_points = field_point_table(surface, sweep, spec.field_points,
                                               spec.field_point_velocities, options, result.database);
     }

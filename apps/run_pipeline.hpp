@@ -29,9 +29,13 @@
 namespace hydrobem::app {
 
 // The mesh the run describes, as stored (half when the generator makes use of symmetry), with
-// its transform applied. Also returns the preset mass properties of the esso-osaka generator.
+// its transform applied or put in place (MeshSpec::body_frame). Also returns the preset mass
+// properties of the esso-osaka generator.
 struct BuiltMesh {
   meshes::Mesh mesh;
+  // With a body frame: the body in its own axes, moved vertically so that the free surface is
+  // z = 0, for the hydrostatics about the body origin (0, 0, XBODY(3)).
+  std::optional<meshes::Mesh> body_axes;
   std::optional<meshes::MassProperties> preset_mass;
 };
 BuiltMesh build_mesh(const RunSpec& spec);
@@ -52,7 +56,8 @@ struct RunResult {
 };
 
 // Builds, checks and solves the run. `progress` is called after each frequency (done, total).
-// Throws InputError for a bad mesh or options; a frequency that fails is recorded in `failed`.
+// Throws InputError for a bad mesh or options, and for a placed body that makes no sense
+// (meshes/placement_checks.hpp); a frequency that fails is recorded in `failed`.
 RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {});
 
 // Writes the outputs `spec.formats` asks for into spec.output_folder (created when missing) and

@@ -94,6 +94,9 @@ void HydrostaticsOptions::validate() const {
   if (!std::isfinite(g) || g <= 0.0) {
     throw InputError("", 0, "g", number(g) + " m/s^2: gravity must be positive");
   }
+  if (!reference.allFinite()) {
+    throw InputError("", 0, "reference", "every component of the reference point must be finite");
+  }
   mass.validate();
 }
 
@@ -135,14 +138,22 @@ Hydrostatics compute_hydrostatics(const Mesh& mesh, const HydrostaticsOptions& o
                          " m^3 is not positive: the normals may point into the body");
   }
   h.volume_spread = (s.volume.maxCoeff() - s.volume.minCoeff()) / std::abs(h.volume);
-  h.center_of_buoyancy = s.volume_moment / h.volume;
+  const Vec3& r = options.reference;
+  h.center_of_buoyancy = s.volume_moment / h.volume - r;
 
-  // Waterplane integrals: ∬_Awp f dA = -∬_S f n_z dS.
+  // Waterplane integrals: ∬_Awp f dA = -∬_S f n_z dS, then about the reference's vertical:
+  // ∬(x - xR) dA = ∬x dA - Awp xR, ∬(x - xR)^2 dA = ∬x^2 dA - 2 xR ∬x dA + xR^2 Awp, and so on.
   h.waterplane_area = -s.n_z;
-  h.waterplane = {-s.x_n_z, -s.y_n_z, -s.xx_n_z, -s.yy_n_z, -s.xy_n_z};
+  const double area = h.waterplane_area;
+  const double fx = -s.x_n_z, fy = -s.y_n_z;
+  h.waterplane = {fx - area * r.x(), fy - area * r.y(),
+                  -s.xx_n_z - 2.0 * r.x() * fx + r.x() * r.x() * area,
+                  -s.yy_n_z - 2.0 * r.y() * fy + r.y() * r.y() * area,
+                  -s.xy_n_z - r.x() * fy - r.y() * fx + r.x() * r.y() * area};
   const WaterplaneMoments& w = h.waterplane;
   if (h.waterplane_area > 0.0) {
-    h.center_of_flotation = Vec3(w.first_x / h.waterplane_area, w.first_y / h.waterplane_area, 0.0);
+    h.center_of_flotation =
+        Vec3(w.first_x / h.waterplane_area, w.first_y / h.waterplane_area, -r.z());
   }
 
   h.mass = options.mass.mass > 0.0 ? options.mass.mass : options.rho * h.volume;
@@ -152,7 +163,7 @@ Hydrostatics compute_hydrostatics(const Mesh& mesh, const HydrostaticsOptions& o
   const Vec3& b = h.center_of_buoyancy;
   const Vec3& cg = h.cog;
 
-  // WAMIT User Manual v7, section 3.1 (hydrostatic restoring), about the origin.
+  // WAMIT User Manual v7, section 3.1 (hydrostatic restoring), about the reference.
   auto& c = h.restoring;
   c.setZero();
   c(2, 2) = rho_g * h.waterplane_area;

@@ -39,6 +39,12 @@
 // with C43 = C34, C53 = C35, C54 = C45; C64 = C65 = 0 (C is not symmetric when the COG and COB
 // are not on one vertical; WAMIT likewise), every other entry 0.
 //
+// About a reference point R other than the origin (HydrostaticsOptions::reference: WAMIT's body
+// origin, where a run places the body with XBODY(3) != 0), every position is taken relative to
+// R, as WAMIT's body coordinates are: x, y, zB, zG above become x - xR, y - yR, zB - zR, zG - zR
+// (the waterplane stays z = 0), the COG of `mass` is given relative to R, and the COB, the
+// centre of flotation, the waterplane moments and the mass matrix are reported about R.
+//
 // Metacentric heights in the naval-architecture sense, about axes through the centre of
 // flotation F: BM_T = ∬(y - yF)² dA / V, BM_L = ∬(x - xF)² dA / V, GM = KB + BM - KG, i.e.
 // GM_T = zB + BM_T - zG and GM_L = zB + BM_L - zG.
@@ -61,7 +67,10 @@ struct HydrostaticsOptions {
   double g = 9.80665;    // gravity (m/s^2)
   MassProperties mass;   // body mass, COG and inertia; mass 0 means rho * V
   HydrostaticsIntegration integration = HydrostaticsIntegration::Exact;  // see above
-  void validate() const; // rho > 0, g > 0, finite; then mass.validate()
+  // The point about which moments and rotations are taken (m, in the mesh's coordinates); the
+  // COG of `mass` and every position reported are relative to it (see above).
+  Vec3 reference = Vec3::Zero();
+  void validate() const; // rho > 0, g > 0, a finite reference; then mass.validate()
 };
 
 // Second moments of the waterplane area about the origin (m^4) and its first moments (m^3).
@@ -77,18 +86,18 @@ struct Hydrostatics {
   double volume = 0.0;                              // V = V_z (m^3)
   Eigen::Vector3d volume_estimates = Eigen::Vector3d::Zero();  // V_x, V_y, V_z (m^3)
   double volume_spread = 0.0;                       // (max - min) / |V_z|
-  Vec3 center_of_buoyancy = Vec3::Zero();           // (m)
+  Vec3 center_of_buoyancy = Vec3::Zero();           // (m, relative to the reference)
   double waterplane_area = 0.0;                     // Awp (m^2)
-  Vec3 center_of_flotation = Vec3::Zero();          // centroid of the waterplane, z = 0 (m)
-  WaterplaneMoments waterplane;                     // about the origin
+  Vec3 center_of_flotation = Vec3::Zero();          // waterplane centroid (m, rel. to reference)
+  WaterplaneMoments waterplane;                     // about the reference's vertical
   double bm_transverse = 0.0;                       // (m)
   double bm_longitudinal = 0.0;                     // (m)
   double gm_transverse = 0.0;                       // (m)
   double gm_longitudinal = 0.0;                     // (m)
   Eigen::Matrix<double, 6, 6> restoring = Eigen::Matrix<double, 6, 6>::Zero();    // C (SI)
-  Eigen::Matrix<double, 6, 6> mass_matrix = Eigen::Matrix<double, 6, 6>::Zero();  // about origin
+  Eigen::Matrix<double, 6, 6> mass_matrix = Eigen::Matrix<double, 6, 6>::Zero();  // about reference
   double mass = 0.0;                                // the mass used (kg)
-  Vec3 cog = Vec3::Zero();                          // the COG used (m)
+  Vec3 cog = Vec3::Zero();                          // the COG used (m, relative to reference)
   double rho = 0.0;                                 // the density used (kg/m^3)
   double g = 0.0;                                   // the gravity used (m/s^2)
   std::size_t wetted_panels = 0;                    // body panels integrated (full body)

@@ -352,32 +352,47 @@ void TransformOptions::validate() const {
   };
   check_angle("heel_deg", heel_deg);
   check_angle("trim_deg", trim_deg);
+  if (!std::isfinite(heading_deg) || std::abs(heading_deg) > 360.0) {
+    throw InputError("", 0, "heading_deg",
+                     std::to_string(heading_deg) + " degrees must be finite and within [-360, 360]");
+  }
   if (!translation.allFinite()) {
     throw InputError("", 0, "translation", "every component must be finite");
   }
 }
 
 bool TransformOptions::is_identity() const {
-  return heel_deg == 0.0 && trim_deg == 0.0 && translation == Vec3::Zero();
+  return heel_deg == 0.0 && trim_deg == 0.0 && heading_deg == 0.0 && translation == Vec3::Zero();
 }
 
 Mesh transform(const Mesh& mesh, const TransformOptions& options) {
   options.validate();
   const double plane_tolerance = 1e-9 * bounding_box_diagonal(mesh);
   Mesh out = mesh;
-  if (out.symmetry.y_plane && (options.heel_deg != 0.0 || options.translation.y() != 0.0)) {
+  const bool turned = options.heading_deg != 0.0;
+  if (out.symmetry.y_plane &&
+      (options.heel_deg != 0.0 || turned || options.translation.y() != 0.0)) {
     out = expand_plane(out, 1, plane_tolerance);
   }
-  if (out.symmetry.x_plane && (options.trim_deg != 0.0 || options.translation.x() != 0.0)) {
+  if (out.symmetry.x_plane &&
+      (options.trim_deg != 0.0 || turned || options.translation.x() != 0.0)) {
     out = expand_plane(out, 0, plane_tolerance);
   }
   constexpr double kDegree = 3.14159265358979323846 / 180.0;
-  // R = R_y(trim) R_x(heel): right-hand rotations, heel applied first.
-  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(options.trim_deg * kDegree, Vec3::UnitY()) *
-                                    Eigen::AngleAxisd(options.heel_deg * kDegree, Vec3::UnitX()))
-                                       .toRotationMatrix();
+  // R = R_z(heading) R_y(trim) R_x(heel): right-hand rotations, heel applied first.
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(options.heading_deg * kDegree, Vec3::UnitZ()) *
+       Eigen::AngleAxisd(options.trim_deg * kDegree, Vec3::UnitY()) *
+       Eigen::AngleAxisd(options.heel_deg * kDegree, Vec3::UnitX()))
+          .toRotationMatrix();
   for (Vec3& x : out.vertices) x = rotation * x + options.translation;
   return out;
+}
+
+Mesh place_body(const Mesh& body, const TransformOptions& placement) {
+  Mesh placed = transform(body, placement);
+  mark_waterplane_lids(placed, kPlacedLidRelativeTolerance * bounding_box_diagonal(placed));
+  return placed;
 }
 
 Mesh expand_symmetry(const Mesh& mesh) {

@@ -62,24 +62,36 @@ std::size_t fix_orientation(Mesh& mesh);
 
 // ---- Rigid transforms ----------------------------------------------------------------------
 
-// A change of the body's position: first heel, then trim, both about the origin, then the
-// translation. heel_deg turns about +x by the right-hand rule (positive: port side up, starboard
-// down); trim_deg turns about +y by the right-hand rule (positive: bow down). To sink the body
-// by d metres (a draft increase), give translation.z() = -d.
+// A change of the body's position: first heel, then trim, then heading, all about the origin,
+// then the translation. heel_deg turns about +x by the right-hand rule (positive: port side up,
+// starboard down); trim_deg turns about +y by the right-hand rule (positive: bow down);
+// heading_deg turns about +z by the right-hand rule (positive: bow to port, WAMIT's XBODY(4)).
+// To sink the body by d metres (a draft increase), give translation.z() = -d.
 struct TransformOptions {
   double heel_deg = 0.0;            // rotation about the x axis, degrees, |heel| <= 180
   double trim_deg = 0.0;            // rotation about the y axis, degrees, |trim| <= 180
+  double heading_deg = 0.0;         // rotation about the z axis, degrees, |heading| <= 360
   Vec3 translation = Vec3::Zero();  // m, applied after the rotations
   // Throws InputError naming the field, its value and the rule when not finite or out of range.
   void validate() const;
   bool is_identity() const;
 };
 
-// The transformed mesh. A symmetry plane that the transform breaks (heel or a y shift for the
-// y = 0 plane, trim or an x shift for x = 0) is expanded first, so the result is the whole
-// moved body; planes the transform keeps stay as they are. Panel kinds are kept: a lid stays a
-// lid even off z = 0, so clip and re-lid after a transform (meshgen's clipping does).
+// The transformed mesh. A symmetry plane that the transform breaks (heel, a heading or a y shift
+// for the y = 0 plane, trim, a heading or an x shift for x = 0) is expanded first, so the result
+// is the whole moved body; planes the transform keeps stay as they are. Panel kinds are kept: a
+// lid stays a lid even off z = 0, so clip and re-lid after a transform (meshgen's clipping does).
 Mesh transform(const Mesh& mesh, const TransformOptions& options);
+
+// A body mesh given in its own coordinates put in place (WAMIT's XBODY: `placement.translation`
+// is the body origin in global coordinates, `placement.heading_deg` its x axis from the global
+// X axis; WAMIT User Manual v7, sec. 4.2), after which a panel is a lid exactly when its corners
+// all lie in the free surface z = 0 (within kPlacedLidRelativeTolerance of the bounding-box
+// diagonal, the GDF reader's rule; mark_waterplane_lids). So the interior free-surface panels
+// of a WAMIT IRR = 1 file whose waterline lies at z = -XBODY(3) in its own coordinates become
+// lids, and a flat bottom that lay at z = 0 in the file becomes hull again.
+inline constexpr double kPlacedLidRelativeTolerance = 1e-6;
+Mesh place_body(const Mesh& body, const TransformOptions& placement);
 
 // ---- Symmetry ------------------------------------------------------------------------------
 

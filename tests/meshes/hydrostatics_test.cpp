@@ -128,6 +128,43 @@ TEST(Hydrostatics, ShiftedBoxHasTheWamitCouplingTerms) {
   EXPECT_NEAR(h.gm_longitudinal, -t / 2 + l * l / (12 * t) - 0.5, kExactRelative * l);
 }
 
+TEST(Hydrostatics, AboutAReferencePointPositionsAreRelativeToIt) {
+  // The same box (moved 3 m forward) about R = (1, 0.5, -2) with the COG given relative to R:
+  // every WAMIT formula with x - xR, y - yR, zB - zR, zG - zR (WAMIT's body coordinates).
+  const double l = 20.0, b = 4.0, t = 2.0, shift = 3.0, rho = 1025.0, g = 9.80665, mass = 1.2e5;
+  const Vec3 r(1.0, 0.5, -2.0);
+  BargeOptions box;
+  box.length = l;
+  box.beam = b;
+  box.draft = t;
+  box.panels = 800;
+  Mesh mesh = generate_barge(box);
+  for (Vec3& v : mesh.vertices) v.x() += shift;
+  HydrostaticsOptions options;
+  options.mass.mass = mass;
+  options.mass.cog = Vec3(-1.0, 0.2, 0.5);  // relative to R
+  options.reference = r;
+  const Hydrostatics h = compute_hydrostatics(mesh, options);
+  const double v = l * b * t, awp = l * b;
+  const double scale = rho * g * v * l;
+  const double xb = shift - r.x(), yb = -r.y(), zb = -t / 2 - r.z();  // COB relative to R
+  EXPECT_NEAR(h.center_of_buoyancy.x(), xb, kExactRelative * l);
+  EXPECT_NEAR(h.center_of_buoyancy.z(), zb, kExactRelative * l);
+  EXPECT_NEAR(h.center_of_flotation.z(), -r.z(), 0.0);
+  EXPECT_NEAR(h.restoring(2, 3), rho * g * awp * yb, kExactRelative * scale);
+  EXPECT_NEAR(h.restoring(2, 4), -rho * g * awp * xb, kExactRelative * scale);
+  const double c44 = rho * g * (l * b * b * b / 12 + awp * yb * yb + v * zb) - mass * g * 0.5;
+  const double c55 = rho * g * (b * l * l * l / 12 + awp * xb * xb + v * zb) - mass * g * 0.5;
+  EXPECT_NEAR(h.restoring(3, 3), c44, kExactRelative * scale);
+  EXPECT_NEAR(h.restoring(4, 4), c55, kExactRelative * scale);
+  EXPECT_NEAR(h.restoring(3, 4), -rho * g * awp * xb * yb, kExactRelative * scale);
+  EXPECT_NEAR(h.restoring(3, 5), -rho * g * v * xb + mass * g * (-1.0), kExactRelative * scale);
+  EXPECT_NEAR(h.restoring(4, 5), -rho * g * v * yb + mass * g * 0.2, kExactRelative * scale);
+  EXPECT_NEAR(h.mass_matrix(0, 4), mass * 0.5, 1e-9 * mass);  // m zG about R
+  // GM does not depend on the reference.
+  EXPECT_NEAR(h.gm_longitudinal, -t / 2 + l * l / (12 * t) - (0.5 + r.z()), kExactRelative * l);
+}
+
 // The hemisphere of radius a (analytic/README.md section 3): V = 2/3 pi a^3, zB = -3a/8,
 // C33 = rho g pi a^2, C44 = rho g (pi a^4 / 4 + V zB) = 0.
 TEST(Hydrostatics, HemisphereConvergesAtSecondOrder) {

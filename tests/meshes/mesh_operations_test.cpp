@@ -152,6 +152,34 @@ TEST(Transform, ExpandsTheSymmetryPlaneAHeelBreaks) {
   EXPECT_TRUE(transform(half, sink).symmetry.y_plane);
 }
 
+TEST(Transform, TurnsByTheHeadingAboutTheVerticalAndExpandsBothPlanes) {
+  TransformOptions turn;
+  turn.heading_deg = 90.0;  // bow to port: +x goes to +y
+  const Mesh turned = transform(unit_cube(), turn);
+  EXPECT_NEAR(turned.vertices[1].y(), 1.0, 1e-15);  // vertex (1, 0, 0)
+  EXPECT_NEAR(turned.vertices[1].x(), 0.0, 1e-15);
+  const Mesh quarter = read_gdf(kHemisphere);  // ISX = ISY = 1
+  const Mesh whole = transform(quarter, turn);
+  EXPECT_FALSE(whole.symmetry.x_plane || whole.symmetry.y_plane);
+  EXPECT_EQ(whole.panel_count(), 4 * quarter.panel_count());
+}
+
+TEST(PlaceBody, LidsAreThePanelsInTheFreeSurfaceAfterPlacing) {
+  // The unit cube's top face lies in z = 0 in its own coordinates (a lid as read), its bottom in
+  // z = -1. Placed 1 m up, the bottom is in the free surface: it is the lid, the top is hull.
+  Mesh cube = unit_cube();
+  EXPECT_EQ(mark_waterplane_lids(cube, 1e-9), 1u);
+  EXPECT_EQ(cube.panels[1].kind, PanelKind::Lid);  // the top face {0, 1, 3, 2}
+  TransformOptions up;
+  up.translation = Vec3(0.0, 0.0, 1.0);
+  const Mesh placed = place_body(cube, up);
+  EXPECT_EQ(placed.count(PanelKind::Lid), 1u);
+  EXPECT_EQ(placed.panels[0].kind, PanelKind::Lid);  // the bottom face {4, 6, 7, 5}
+  EXPECT_EQ(placed.panels[1].kind, PanelKind::Body);
+  // Kept as a plain transform keeps kinds: the old lid stays one even off z = 0.
+  EXPECT_EQ(transform(cube, up).panels[1].kind, PanelKind::Lid);
+}
+
 TEST(Transform, RejectsAnAngleOutOfRangeNamingTheField) {
   TransformOptions bad;
   bad.heel_deg = 270.0;
