@@ -17,17 +17,6 @@ std::string upper(std::string text) {
   return text;
 }
 
-// `folder / name`, or the one file of `folder` whose name equals `name` ignoring case.
-fs::path find_ignoring_case(const fs::path& folder, const std::string& name) {
-  const fs::path exact = folder / name;
-  if (fs::exists(exact)) return exact;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, error)) {
-    if (upper(entry.path().filename().string()) == upper(name)) return entry.path();
-  }
-  return exact;
-}
-
 }  // namespace
 
 bool is_wamit_input(const fs::path& path) {
@@ -50,8 +39,10 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
     reject("ILOWHI", "higher-order panels (ILOWHI = 1) are not supported: give a low-order .gdf "
                      "(ILOWHI = 0)");
   }
-  if (p.irr != 0 && p.irr != 1 && p.irr != 3) {
-    reject("IRR", std::to_string(p.irr) + " is not supported (0, 1 or 3)");
+  // The old POT layout gives IRR itself (lines 2-3), the standard one takes it from the .cfg.
+  const int irr = pot.irr.value_or(p.irr);
+  if (irr != 0 && irr != 1 && irr != 3) {
+    reject("IRR", std::to_string(irr) + " is not supported (0, 1 or 3)");
   }
   const rao::PotBody& body = pot.bodies.front();
   for (int mode = 0; mode < 6; ++mode) {
@@ -63,12 +54,16 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   RunSpec spec;
   spec.source = fnames_or_pot;
   spec.title = pot.title;
-  spec.mesh.file = find_ignoring_case(set.folder, body.gdf);
-  if (!fs::exists(*spec.mesh.file)) reject("GDF", "no such file: " + spec.mesh.file->string());
+  if (body.gdf.empty()) reject("GDF", "the .pot names no geometry file");
+  const fs::path gdf(body.gdf);
+  const auto found =
+      rao::find_file_ignoring_case(set.folder / gdf.parent_path(), gdf.filename().string());
+  if (!found) reject("GDF", "no such file: " + (set.folder / gdf).string());
+  spec.mesh.file = *found;
   // The .gdf is in body coordinates; XBODY puts the body in place (rao/body_frame.hpp).
   spec.mesh.body_frame = rao::BodyFrame{{body.xbody[0], body.xbody[1], body.xbody[2]}, body.xbody[3]};
   spec.mesh.position_key = "XBODY(1-4)";
-  spec.mesh.lid_in_file = p.irr == 1;
+  spec.mesh.lid_in_file = irr == 1;
   spec.g = meshes::read_gdf(spec.mesh.file->string()).gravity;
   spec.depth = pot.water_depth();
 
@@ -83,7 +78,7 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   spec.headings_deg = pot.heading_deg;
   if (spec.headings_deg.empty()) reject("NBETA", "no heading to solve");
 
-  spec.remove_irregular_frequencies = p.irr != 0;
+  spec.remove_irregular_frequencies = irr != 0;
   spec.hydrostatics = meshes::HydrostaticsIntegration::PanelCentroid;
   if (set.frc) {
     const rao::ForceControl& frc = *set.frc;

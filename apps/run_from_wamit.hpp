@@ -8,7 +8,9 @@
 //         WAMIT on Windows finds it), in body coordinates, put in place by XBODY (origin x, y, z
 //         and heading): coefficients about the body origin in body axes, as WAMIT gives them
 //         (rao/body_frame.hpp); a placement that makes no sense is refused
-//         (meshes/placement_checks.hpp)
+//         (meshes/placement_checks.hpp). The old layout (IALTPOT = 1, with ISOR and IRR in the
+//         .pot) names no .gdf: it is the one fnames.wam names, as WAMIT takes it, also when the
+//         .pot is given directly (the fnames.wam beside it)
 //   .cfg  IRR: 0 no lid, 1 the lid panels of the .gdf (those in the free surface once the body
 //         is placed), 3 a generated lid; NUMHDR -> header line
 //   .frc  IALTFRC = 1: VCG and the radii of gyration XPRDCT about the body origin, mass = rho V;

@@ -376,8 +376,19 @@ WamitFileNames read_wamit_file_names(const fs::path& path) {
   return names;
 }
 
+std::optional<fs::path> find_file_ignoring_case(const fs::path& folder, std::string_view name) {
+  const fs::path exact = folder / std::string(name);
+  if (fs::exists(exact)) return exact;
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(folder.empty() ? "." : folder, error)) {
+    if (upper(entry.path().filename().string()) == upper(name)) return entry.path();
+  }
+  return std::nullopt;
+}
+
 WamitInputSet read_wamit_input_set(const fs::path& fnames_or_pot) {
   WamitFileNames names;
+  std::optional<fs::path> fnames;  // the fnames.wam of the set, given or found beside the .pot
   if (upper(fnames_or_pot.extension().string()) == ".POT") {
     names.pot = fnames_or_pot;
     for (const char* ext : {".cfg", ".frc"}) {
@@ -385,8 +396,10 @@ WamitInputSet read_wamit_input_set(const fs::path& fnames_or_pot) {
       candidate.replace_extension(ext);
       if (fs::exists(candidate)) (std::string(ext) == ".cfg" ? names.cfg : names.frc) = candidate;
     }
+    fnames = find_file_ignoring_case(fnames_or_pot.parent_path(), "fnames.wam");
   } else {
     names = read_wamit_file_names(fnames_or_pot);
+    fnames = fnames_or_pot;
   }
   WamitInputSet set;
   set.folder = names.pot->parent_path();
@@ -394,6 +407,23 @@ WamitInputSet read_wamit_input_set(const fs::path& fnames_or_pot) {
   set.parameters = run_parameters(set.config);
   set.pot = read_potential_control(
       *names.pot, set.parameters.ialtpot == 1 ? PotLayout::OldOneBody : PotLayout::Standard);
+  if (set.parameters.ialtpot == 1) {
+    // The old layout names no geometry file: WAMIT takes it from fnames.wam (manual sec. 4.8).
+    const std::string pot_file = names.pot->string();
+    if (!fnames) {
+      throw InputError(pot_file, 0, "GDF",
+                       "the old POT layout (IALTPOT = 1) names no geometry file, and there is no "
+                       "fnames.wam in " + (set.folder.empty() ? fs::path(".") : set.folder).string() +
+                           " to name it (WAMIT takes the .gdf from fnames.wam)");
+    }
+    const WamitFileNames listed = read_wamit_file_names(*fnames);
+    if (!listed.gdf) {
+      throw InputError(fnames->string(), 0, "file name",
+                       "names no .gdf file, which the old POT layout (IALTPOT = 1) of " +
+                           pot_file + " needs");
+    }
+    set.pot.bodies.front().gdf = fs::absolute(*listed.gdf).string();
+  }
   if (names.frc) {
     const int modes = 6 * static_cast<int>(set.pot.bodies.size());
     set.frc = read_force_control(

@@ -68,7 +68,9 @@ std::string to_string(PotLayout layout);
 PotLayout pot_layout_from_string(std::string_view text);  // "old_one_body" | "standard"
 
 struct PotBody {
-  std::string gdf;                 // geometry file name as written (standard layout only)
+  // Geometry file name as written (standard layout); for the old layout read_potential_control
+  // leaves it empty and read_wamit_input_set fills in the .gdf that fnames.wam names.
+  std::string gdf;
   std::array<double, 4> xbody{};   // XBODY: x, y, z (m) of the body origin, heading (deg)
   std::array<int, 6> imode{};      // IMODE: 1 free / 0 fixed, per rigid-body mode
 };
@@ -144,7 +146,15 @@ struct WamitInputSet {
 };
 
 // From fnames.wam or a .pot: reads the .cfg (fnames' or the .pot's stem + ".cfg"), then the .pot
-// in the layout IALTPOT gives and the .frc (when present) in the layout IALTFRC gives.
+// in the layout IALTPOT gives and the .frc (when present) in the layout IALTFRC gives. The old
+// layout (IALTPOT = 1) names no geometry file: its .gdf is the one fnames.wam names (the given
+// one, or the fnames.wam beside the .pot, any case), as WAMIT takes it; InputError naming the
+// .pot when there is none, or naming fnames.wam when it lists no .gdf.
 WamitInputSet read_wamit_input_set(const std::filesystem::path& fnames_or_pot);
+
+// `folder / name`, or the file of `folder` whose name equals `name` ignoring case (WAMIT runs on
+// Windows, whose file names are case-insensitive), or nothing.
+std::optional<std::filesystem::path> find_file_ignoring_case(const std::filesystem::path& folder,
+                                                             std::string_view name);
 
 }  // namespace hydrobem::rao
