@@ -50,6 +50,7 @@
 #include "meshes/mass_properties.hpp"
 #include "meshes/mesh_operations.hpp"
 #include "rao/body_frame.hpp"
+#include "rao/wamit_writer.hpp"
 
 namespace hydrobem::app {
 
@@ -123,6 +124,12 @@ struct RunSpec {
                                     OutputFormat::Mesh, OutputFormat::Netcdf};
   // Names the WAMIT files as WAMIT does (prefix.1 ...) and writes a header line (NUMHDR = 1).
   bool wamit_header = false;
+  // Which WAMIT tables are written, as a WAMIT .frc's IOPTN decides (apps/run_from_wamit.hpp);
+  // a run file writes every one it has. `wamit_files.motions` off: no RAOs are computed (so no
+  // mass or inertia is needed), no .4 and no drift.
+  rao::WamitFileSwitches wamit_files;
+  // What the input asks for that this run does not do, with the reason (passed on as warnings).
+  std::vector<std::string> notes;
 
   bool wants(OutputFormat format) const;
 };

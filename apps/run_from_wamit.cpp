@@ -17,6 +17,41 @@ std::string upper(std::string text) {
   return text;
 }
 
+// IOPTN(1-9) of the .frc (WAMIT User Manual v7, sec. 4.3): 0 leaves an output out. Missing
+// trailing values count as 0. (1) .1, (2) .2, (3) .3 with .3fk and .3sc, (4) the RAOs and .4,
+// (8) and (9) the mean drift by momentum (.8) and pressure (.9), of the freely floating body, so
+// only with the motions. (5) pressure and elevation, (6) velocities and (7) the control-surface
+// drift are not outputs hydrobem writes: a note says so.
+void apply_output_switches(const rao::ForceControl& frc, const fs::path& file, RunSpec& spec) {
+  const auto option = [&](std::size_t i) { return i <= frc.ioptn.size() ? frc.ioptn[i - 1] : 0; };
+  rao::WamitFileSwitches& on = spec.wamit_files;
+  on.radiation = option(1) != 0;
+  on.haskind = option(2) != 0;
+  on.diffraction = option(3) != 0;
+  on.motions = option(4) != 0;
+  on.far_field_drift = option(8) != 0;
+  on.near_field_drift = option(9) != 0;
+  const auto note = [&](const std::string& text) { spec.notes.push_back(file.string() + ": " + text); };
+  if (on.far_field_drift || on.near_field_drift) {
+    if (on.motions) {
+      spec.mean_drift = true;
+    } else {
+      note("IOPTN(8)/(9) ask for the mean drift of the freely floating body, which needs its "
+           "motions, and IOPTN(4) = 0: no drift computed");
+    }
+  }
+  const std::pair<int, const char*> unsupported[] = {
+      {5, "the pressure and free-surface elevation"},
+      {6, "the fluid velocity"},
+      {7, "the mean drift by control-surface integration (.7; IOPTN(8) and (9) give .8 and .9)"}};
+  for (const auto& [i, what] : unsupported) {
+    if (option(static_cast<std::size_t>(i)) != 0) {
+      note("IOPTN(" + std::to_string(i) + ") = " + std::to_string(option(static_cast<std::size_t>(i))) +
+           " asks for " + what + ", which hydrobem does not write");
+    }
+  }
+}
+
 }  // namespace
 
 bool is_wamit_input(const fs::path& path) {
@@ -82,6 +117,7 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   spec.hydrostatics = meshes::HydrostaticsIntegration::PanelCentroid;
   if (set.frc) {
     const rao::ForceControl& frc = *set.frc;
+    apply_output_switches(frc, set.frc_path, spec);
     if (frc.rho) spec.rho = *frc.rho;
     if (frc.layout == rao::FrcLayout::GyrationRadii) {
       spec.mass.cog = Eigen::Vector3d(0.0, 0.0, frc.vcg);

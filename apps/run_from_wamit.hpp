@@ -14,7 +14,10 @@
 //   .cfg  IRR: 0 no lid, 1 the lid panels of the .gdf (those in the free surface once the body
 //         is placed), 3 a generated lid; NUMHDR -> header line
 //   .frc  IALTFRC = 1: VCG and the radii of gyration XPRDCT about the body origin, mass = rho V;
-//         IALTFRC = 2: RHO, XCG, the mass matrix and the external damping and stiffness
+//         IALTFRC = 2: RHO, XCG, the mass matrix and the external damping and stiffness;
+//         IOPTN(1-9) decide what is computed and written: (1) .1, (2) .2, (3) .3 .3fk .3sc,
+//         (4) the RAOs and .4 (0: none computed, so no inertia is needed), (8) .8 and (9) .9, the
+//         mean drift of the free body (with the motions only); (5)-(7) are noted as not written
 //   .gdf  GRAV -> g, ULEN -> the length scale of the output files
 //
 // Outputs are named as WAMIT's (prefix.1, .3, .hst, .4, ... with prefix the .pot's stem) in

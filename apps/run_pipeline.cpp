@@ -283,6 +283,7 @@ BuiltMesh build_mesh(const RunSpec& spec) {
 
 RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   RunResult result;
+  result.warnings = spec.notes;
   BuiltMesh built = build_mesh(spec);
   result.mesh = std::move(built.mesh);
   const std::optional<rao::BodyFrame>& frame = spec.mesh.body_frame;
@@ -292,7 +293,7 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
     }
   }
   const meshes::QualityReport quality = meshes::require_solvable(result.mesh);
-  result.warnings = quality.warnings;
+  result.warnings.insert(result.warnings.end(), quality.warnings.begin(), quality.warnings.end());
 
   meshes::HydrostaticsOptions hs_options;
   hs_options.rho = spec.rho;
@@ -345,12 +346,17 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   const bool global_frame = !frame || frame->is_global();
   if (!global_frame) rao::express_in_body_frame(result.database, *frame);
   if (result.database.frequency_count() > 0) {
-    rao::MotionModel model;
-    model.external_damping = spec.external_damping;
-    model.external_stiffness = spec.external_stiffness;
-    model.quadratic_damping = spec.quadratic_damping;
-    model.wave_amplitude = spec.wave_amplitude;
-    result.raos = rao::compute_raos(result.database, model);
+    if (spec.wamit_files.motions) {
+      rao::MotionModel model;
+      model.external_damping = spec.external_damping;
+      model.external_stiffness = spec.external_stiffness;
+      model.quadratic_damping = spec.quadratic_damping;
+      model.wave_amplitude = spec.wave_amplitude;
+      result.raos = rao::compute_raos(result.database, model);
+    } else if (spec.mean_drift || !spec.field_points.empty()) {
+      throw InputError(spec.source.string(), 0, "motions",
+                       "the mean drift and the field points need the motions of the body");
+    }
     if (!global_frame && (spec.mean_drift || !spec.field_points.empty())) {
       result.warnings.push_back(
           "the mean drift and the field points are computed for a body at the global origin "
@@ -383,12 +389,18 @@ std::vector<std::filesystem::path> write_outputs(const RunSpec& spec, const RunR
   if (spec.wants(OutputFormat::Wamit)) {
     rao::WamitWriteOptions options;
     options.header = spec.wamit_header;
+    options.files = spec.wamit_files;
     rao::write_wamit_tables(db, prefix, options);
+    const rao::WamitFileSwitches& on = spec.wamit_files;
     const std::pair<const char*, bool> written[] = {
-        {".1", true},                         {".2", !db.haskind.empty()},
-        {".3", !db.excitation.empty()},       {".3fk", !db.froude_krylov.empty()},
-        {".3sc", !db.scattering.empty()},     {".4", !db.rao.empty()},
-        {".8", !db.mean_drift_far_field.empty()}, {".9", !db.mean_drift_near_field.empty()},
+        {".1", on.radiation},
+        {".2", on.haskind && !db.haskind.empty()},
+        {".3", on.diffraction && !db.excitation.empty()},
+        {".3fk", on.diffraction && !db.froude_krylov.empty()},
+        {".3sc", on.diffraction && !db.scattering.empty()},
+        {".4", on.motions && !db.rao.empty()},
+        {".8", on.far_field_drift && !db.mean_drift_far_field.empty()},
+        {".9", on.near_field_drift && !db.mean_drift_near_field.empty()},
         {".hst", db.restoring.has_value()},   {".mmx", db.mass.has_value()}};
     for (const auto& [ext, present] : written) {
       if (present) files.push_back(with(ext));

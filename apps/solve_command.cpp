@@ -51,7 +51,9 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
   for (const auto& f : r.failed) failed.push_back({{"omega", f.omega}, {"reason", f.reason}});
   nlohmann::json rao_failures = nlohmann::json::array();
   for (const auto& f : r.raos.failures) {
-    rao_failures.push_back({{"omega", f.omega}, {"heading_deg", f.heading_deg}, {"reason", f.reason}});
+    rao_failures.push_back({{"omega", f.omega},
+                            {"heading_deg", f.heading_deg ? nlohmann::json(*f.heading_deg) : nlohmann::json()},
+                            {"reason", f.reason}});
   }
   nlohmann::json file_list = nlohmann::json::array();
   for (const auto& f : files) file_list.push_back(f.string());
@@ -133,10 +135,7 @@ void run_solve(const SolveArguments& args) {
     print_summary(spec, result, files, wall);
   }
   if (!result.failed.empty()) print_warning(failures_text(result));
-  for (const auto& f : result.raos.failures) {
-    print_warning("RAO at omega = " + std::to_string(f.omega) + " rad/s, heading " +
-                  std::to_string(f.heading_deg) + " deg: " + f.reason);
-  }
+  for (const auto& f : result.raos.failures) print_warning("RAO at " + f.describe());
   if (!result.failed.empty() || !result.raos.failures.empty()) throw CLI::RuntimeError(2);
 }
 

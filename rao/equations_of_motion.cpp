@@ -184,6 +184,18 @@ Eigen::MatrixXcd solve_rao(const HydroDatabase& db, std::size_t frequency_index,
   return std::move(result.rao);
 }
 
+std::string RaoFailure::describe() const {
+  std::ostringstream s;
+  s << "omega = " << omega << " rad/s, ";
+  if (heading_deg) {
+    s << "heading " << *heading_deg << " deg";
+  } else {
+    s << "every heading";
+  }
+  s << ": " << reason;
+  return s.str();
+}
+
 std::string RaoSweepSummary::brief_report() const {
   std::ostringstream s;
   const std::size_t nh = frequencies.empty() ? 0 : frequencies.front().headings.size();
@@ -221,7 +233,7 @@ RaoSweepSummary compute_raos(HydroDatabase& db, const MotionModel& model) {
       }
       summary.frequencies.push_back(std::move(result));
     } catch (const NumericalError& e) {
-      summary.failures.push_back({db.omega[k], std::numeric_limits<double>::quiet_NaN(), e.what()});
+      summary.failures.push_back({db.omega[k], std::nullopt, e.what()});
       summary.frequencies.push_back({});
     }
   }

@@ -17,6 +17,7 @@
 // |xi_j| with under-relaxation (amplitude_new = old + relaxation (computed - old)); for one mode
 // at resonance the relaxed map contracts by at most 1/2 per step with relaxation = 0.5.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,9 +76,11 @@ Eigen::MatrixXcd solve_rao(const HydroDatabase& db, std::size_t frequency_index,
 
 // One frequency and heading the sweep could not solve, and why.
 struct RaoFailure {
-  double omega = 0.0;        // rad/s
-  double heading_deg = 0.0;  // NaN when the whole frequency failed (singular matrix)
+  double omega = 0.0;                  // rad/s
+  std::optional<double> heading_deg;   // deg; empty when the whole frequency failed (singular matrix)
   std::string reason;
+  // "omega = 0.5 rad/s, heading 30 deg: ..." or "omega = 0.5 rad/s, every heading: ...".
+  std::string describe() const;
 };
 
 struct RaoSweepSummary {

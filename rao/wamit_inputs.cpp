@@ -425,6 +425,7 @@ WamitInputSet read_wamit_input_set(const fs::path& fnames_or_pot) {
     set.pot.bodies.front().gdf = fs::absolute(*listed.gdf).string();
   }
   if (names.frc) {
+    set.frc_path = *names.frc;
     const int modes = 6 * static_cast<int>(set.pot.bodies.size());
     set.frc = read_force_control(
         *names.frc,

@@ -142,6 +142,7 @@ struct WamitInputSet {
   WamitRunParameters parameters;
   PotentialControl pot;
   std::optional<ForceControl> frc;
+  std::filesystem::path frc_path;  // the .frc read ("" without one)
   std::filesystem::path folder;  // where the .gdf files named by the .pot are looked for
 };
 

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <ostream>
 #include <string>
+#include <tuple>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -205,18 +206,23 @@ void write_wamit_tables(const HydroDatabase& db, const std::filesystem::path& pr
   wamit_text::require_consistent(db);
   const WamitScaling s{db.rho, db.g, db.length_scale};
   s.validate();
-  write_radiation(db, with_extension(prefix, ".1"), options, s);
-  const std::pair<const std::vector<Eigen::MatrixXcd>*, const char*> tables[] = {
-      {&db.excitation, ".3"}, {&db.haskind, ".2"}, {&db.froude_krylov, ".3fk"},
-      {&db.scattering, ".3sc"}};
-  for (const auto& [table, ext] : tables) {
-    if (!table->empty()) write_complex(db, *table, with_extension(prefix, ext), options, s, false);
+  const WamitFileSwitches& on = options.files;
+  if (on.radiation) write_radiation(db, with_extension(prefix, ".1"), options, s);
+  const std::tuple<const std::vector<Eigen::MatrixXcd>*, const char*, bool> tables[] = {
+      {&db.excitation, ".3", on.diffraction}, {&db.haskind, ".2", on.haskind},
+      {&db.froude_krylov, ".3fk", on.diffraction}, {&db.scattering, ".3sc", on.diffraction}};
+  for (const auto& [table, ext, wanted] : tables) {
+    if (wanted && !table->empty()) {
+      write_complex(db, *table, with_extension(prefix, ext), options, s, false);
+    }
   }
-  if (!db.rao.empty()) write_complex(db, db.rao, with_extension(prefix, ".4"), options, s, true);
-  if (!db.mean_drift_far_field.empty()) {
+  if (on.motions && !db.rao.empty()) {
+    write_complex(db, db.rao, with_extension(prefix, ".4"), options, s, true);
+  }
+  if (on.far_field_drift && !db.mean_drift_far_field.empty()) {
     write_mean_drift(db, db.mean_drift_far_field, with_extension(prefix, ".8"), options, s, true);
   }
-  if (!db.mean_drift_near_field.empty()) {
+  if (on.near_field_drift && !db.mean_drift_near_field.empty()) {
     write_mean_drift(db, db.mean_drift_near_field, with_extension(prefix, ".9"), options, s, false);
   }
   if (db.restoring) write_restoring(db, with_extension(prefix, ".hst"), options, s);

@@ -20,6 +20,17 @@
 
 namespace hydrobem::rao {
 
+// Which of the tables present are written: a WAMIT .frc's switches IOPTN(1-4), (8), (9)
+// (WAMIT User Manual v7, sec. 4.3), all on by default.
+struct WamitFileSwitches {
+  bool radiation = true;         // .1 (IOPTN(1))
+  bool haskind = true;           // .2 (IOPTN(2))
+  bool diffraction = true;       // .3, .3fk, .3sc (IOPTN(3))
+  bool motions = true;           // .4 (IOPTN(4))
+  bool far_field_drift = true;   // .8 (IOPTN(8), momentum)
+  bool near_field_drift = true;  // .9 (IOPTN(9), pressure)
+};
+
 struct WamitWriteOptions {
   // First line "WAMIT Numeric Output -- Filename ..." as WAMIT writes with NUMHDR = 1. Off by
   // default, as WAMIT's default NUMHDR = 0 (HydroDyn does not accept header lines).
@@ -29,12 +40,14 @@ struct WamitWriteOptions {
   bool symmetric_zeros = false;
   // Significant digits of every real number: 7 is WAMIT's ES14.6; 17 keeps every bit of a double.
   int significant_digits = 7;
+  WamitFileSwitches files;
 
   // Throws InputError naming the field when significant_digits is outside 1..17.
   void validate() const;
 };
 
-// Writes prefix.1 and, when present in `db`, prefix.3 (excitation), .2 (haskind), .3fk, .3sc,
+// Writes prefix.1 and, when present in `db` (and not switched off in `options`), prefix.3
+// (excitation), .2 (haskind), .3fk, .3sc,
 // .4 (rao), .8 (mean_drift_far_field), .9 (mean_drift_near_field), .hst (restoring) and .mmx (mass). Throws InputError when a file cannot be written or
 // when `db` is inconsistent (sizes that do not match its modes, headings or frequencies).
 void write_wamit_tables(const HydroDatabase& db, const std::filesystem::path& prefix,

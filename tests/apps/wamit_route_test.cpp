@@ -1,5 +1,6 @@
 // The WAMIT input set route as WAMIT reads it: the old POT layout (IALTPOT = 1) given directly
-// takes its geometry file from fnames.wam (WAMIT User Manual v7, secs. 4.2, 4.8).
+// takes its geometry file from fnames.wam; the .frc's IOPTN switches decide what is computed and
+// written (WAMIT User Manual v7, secs. 4.2, 4.3, 4.8).
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -77,6 +78,47 @@ TEST(WamitRoute, OldPotLayoutWithoutAGdfNameIsAnErrorNamingThePotNeverAnEmptyFil
   EXPECT_EQ(listed.exit_code, 1);
   EXPECT_NE(listed.err.find("fnames.wam"), std::string::npos) << listed.err;
   EXPECT_NE(listed.err.find("names no .gdf"), std::string::npos) << listed.err;
+}
+
+// The hemisphere of sphere_two_frequencies.pot with the .frc `frc` (IALTFRC = 1).
+fs::path write_frc_case(const fs::path& folder, const std::string& frc) {
+  for (const char* ext : {".pot", ".cfg"}) {
+    fs::copy_file(test_data(std::string("runs/sphere_two_frequencies") + ext), folder / (std::string("s") + ext));
+  }
+  fs::copy_file(test_data("runs/sphere.gdf"), folder / "sphere.gdf");
+  std::ofstream(folder / "s.frc") << frc;
+  return folder / "s.pot";
+}
+
+TEST(WamitRoute, NoMotionsAskedAndNoRadiiGivenWritesTheTablesAndStopsThere) {
+  // IOPTN(4) = 0 and every radius of gyration 0: no inertia in roll, pitch and yaw, so the
+  // equations of motion are singular; WAMIT writes .1 and .3 and stops, and so do we.
+  const auto folder = scratch_folder();
+  const fs::path pot = write_frc_case(folder, "no motions\n1 0 1 0 0 0 0 0 0  IOPTN\n0.0\n"
+                                              "0 0 0\n0 0 0\n0 0 0\n0\n0\n");
+  const CommandResult r = solve(pot, folder / "out");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("singular"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(folder / "out/s.1"));
+  EXPECT_TRUE(fs::exists(folder / "out/s.3"));
+  EXPECT_TRUE(fs::exists(folder / "out/s.hst"));
+  EXPECT_FALSE(fs::exists(folder / "out/s.2"));  // IOPTN(2) = 0
+  EXPECT_FALSE(fs::exists(folder / "out/s.4"));
+  EXPECT_FALSE(fs::exists(folder / "out/s_rao.csv"));
+}
+
+TEST(WamitRoute, EachSwitchLeavesItsOutputOut) {
+  // .1 off, .2 on, .3 off, motions on (radii 0.4): .2 and .4 only among the tables.
+  const auto folder = scratch_folder();
+  const fs::path pot = write_frc_case(folder, "switches\n0 1 0 1 0 0 0 0 0  IOPTN\n0.0\n"
+                                              "0.4 0 0\n0 0.4 0\n0 0 0.4\n0\n0\n");
+  const CommandResult r = solve(pot, folder / "out");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(folder / "out/s.1"));
+  EXPECT_TRUE(fs::exists(folder / "out/s.2"));
+  EXPECT_FALSE(fs::exists(folder / "out/s.3"));
+  EXPECT_FALSE(fs::exists(folder / "out/s.3fk"));
+  EXPECT_TRUE(fs::exists(folder / "out/s.4"));
 }
 
 }  // namespace

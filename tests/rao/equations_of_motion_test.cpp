@@ -102,6 +102,21 @@ TEST(EquationsOfMotion, SingularSystemIsANumericalErrorNamingOmega) {
   }
 }
 
+TEST(EquationsOfMotion, AFrequencyThatFailsAsAWholeIsReportedForEveryHeadingNotANanOne) {
+  HydroDatabase db = one_mode(0.0, {1.0, 0.0});
+  db.heading_deg = {0.0, 30.0};
+  db.excitation = {Eigen::MatrixXcd::Constant(1, 2, 1.0)};
+  const RaoSweepSummary summary = compute_raos(db, model_with_mass(2e5));  // singular at resonance
+  ASSERT_EQ(summary.failures.size(), 1u);
+  EXPECT_FALSE(summary.failures[0].heading_deg.has_value());
+  const std::string text = summary.failures[0].describe();
+  EXPECT_NE(text.find("omega = 1 rad/s, every heading: "), std::string::npos) << text;
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  // A failure at one heading names it.
+  const RaoFailure one{0.5, 30.0, "linearisation not converged"};
+  EXPECT_EQ(one.describe(), "omega = 0.5 rad/s, heading 30 deg: linearisation not converged");
+}
+
 TEST(EquationsOfMotion, ModelOfTheWrongSizeIsAnInputErrorNamingTheField) {
   const HydroDatabase db = one_mode(0.0, {1.0, 0.0});
   MotionModel model = model_with_mass(2e5);
