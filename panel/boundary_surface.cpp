@@ -55,9 +55,12 @@ double median_size(const meshes::Mesh& mesh) {
 }
 }  // namespace
 
-BoundarySurface build_boundary_surface(const meshes::Mesh& input, const SolverOptions& options) {
-  options.validate();
-  meshes::Mesh mesh = options.use_symmetry ? input : meshes::expand_symmetry(input);
+namespace {
+
+// The mesh as solved: expanded unless `keep_symmetry`, with a generated lid when one is wanted and
+// the mesh has none.
+meshes::Mesh prepared(const meshes::Mesh& input, bool keep_symmetry, const SolverOptions& options) {
+  meshes::Mesh mesh = keep_symmetry ? input : meshes::expand_symmetry(input);
   if (mesh.count(meshes::PanelKind::Body) == 0) {
     throw InputError(mesh.name, 0, "panels", "the mesh has no wetted body panels");
   }
@@ -68,9 +71,14 @@ BoundarySurface build_boundary_surface(const meshes::Mesh& input, const SolverOp
         options.lid_panel_size > 0.0 ? options.lid_panel_size : kLidSizeFactor * median_size(mesh);
     mesh = meshes::add_lid(mesh, lid_options);
   }
-  BoundarySurface surface;
-  surface.symmetry = mesh.symmetry;
+  return mesh;
+}
+
+// Appends the body and lid panels of one body's mesh; returns its body panel count.
+std::size_t append_panels(const meshes::Mesh& mesh, const SolverOptions& options,
+                          BoundarySurface& surface) {
   const double height_tolerance = 1e-6 * meshes::bounding_box_diagonal(mesh);
+  std::size_t added = 0;
   for (std::size_t i = 0; i < mesh.panel_count(); ++i) {
     const auto corners = mesh.corners(i);
     if (mesh.panels[i].kind == meshes::PanelKind::Lid) {
@@ -85,13 +93,53 @@ BoundarySurface build_boundary_surface(const meshes::Mesh& input, const SolverOp
       }
     }
     surface.body.add(corners);
+    ++added;
   }
-  surface.mode_normal.resize(static_cast<Eigen::Index>(surface.body.count()), 6);
-  for (std::size_t i = 0; i < surface.body.count(); ++i) {
-    surface.mode_normal.row(static_cast<Eigen::Index>(i)) =
-        rigid_body_normal(surface.body.centroid[i], surface.body.normal[i]).transpose();
+  return added;
+}
+
+BoundarySurface build(const std::vector<const meshes::Mesh*>& bodies, const SolverOptions& options) {
+  options.validate();
+  HYDROBEM_VERIFY(!bodies.empty(), "no body");
+  const bool keep_symmetry = options.use_symmetry && bodies.size() == 1;
+  BoundarySurface surface;
+  for (const meshes::Mesh* body : bodies) {
+    const meshes::Mesh mesh = prepared(*body, keep_symmetry, options);
+    surface.symmetry = mesh.symmetry;
+    surface.body_panels.push_back(append_panels(mesh, options, surface));
+  }
+  surface.mode_normal.setZero(static_cast<Eigen::Index>(surface.body.count()),
+                              6 * static_cast<Eigen::Index>(bodies.size()));
+  std::size_t first = 0;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    for (std::size_t i = first; i < first + surface.body_panels[b]; ++i) {
+      surface.mode_normal.block<1, 6>(static_cast<Eigen::Index>(i), 6 * static_cast<Eigen::Index>(b)) =
+          rigid_body_normal(surface.body.centroid[i], surface.body.normal[i]).transpose();
+    }
+    first += surface.body_panels[b];
   }
   return surface;
+}
+
+}  // namespace
+
+BoundarySurface build_boundary_surface(const meshes::Mesh& mesh, const SolverOptions& options) {
+  return build({&mesh}, options);
+}
+
+void require_one_body(const BoundarySurface& surface, const std::string& what) {
+  if (surface.modes() != 6) {
+    throw InputError("", 0, "bodies",
+                     what + " is computed for one body's 6 modes only, not for " +
+                         std::to_string(surface.modes()) + " modes");
+  }
+}
+
+BoundarySurface build_boundary_surface(const std::vector<meshes::Mesh>& bodies,
+                                       const SolverOptions& options) {
+  std::vector<const meshes::Mesh*> pointers;
+  for (const meshes::Mesh& body : bodies) pointers.push_back(&body);
+  return build(pointers, options);
 }
 
 }  // namespace hydrobem::panel

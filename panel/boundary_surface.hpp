@@ -4,6 +4,7 @@
 // (half or quarter of the body when it has symmetry planes). Geometry is computed once per run
 // and shared by every frequency.
 #include <array>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,13 +45,17 @@ struct PanelSet {
 };
 
 struct BoundarySurface {
-  PanelSet body;
-  PanelSet lid;  // empty when irregular frequencies are not removed
+  PanelSet body;  // the body panels of every body, body after body
+  PanelSet lid;   // empty when irregular frequencies are not removed
   meshes::Symmetry symmetry;
-  // Generalised normals n_j (rows: body panels, columns: the six rigid modes about the origin).
-  Eigen::Matrix<double, Eigen::Dynamic, 6> mode_normal;
+  // Generalised normals n_j (rows: body panels; columns: the six rigid modes of each body about
+  // the global origin, body b's in columns 6b .. 6b + 5, zero on the other bodies' panels).
+  Eigen::MatrixXd mode_normal;
+  std::vector<std::size_t> body_panels;  // stored body panels of each body, in order
 
   std::size_t unknowns() const { return body.count() + lid.count(); }
+  std::size_t bodies() const { return body_panels.size(); }
+  int modes() const { return static_cast<int>(mode_normal.cols()); }  // 6 per body
 };
 
 // Builds the surface from a mesh. Body panels above z = 0 are an InputError. The mesh's own lid
@@ -58,5 +63,16 @@ struct BoundarySurface {
 // options.remove_irregular_frequencies is set. Without options.use_symmetry a half or quarter
 // mesh is expanded to the full body first.
 BoundarySurface build_boundary_surface(const meshes::Mesh& mesh, const SolverOptions& options);
+
+// Several bodies as one boundary, so that one system per frequency holds their hydrodynamic
+// interaction: body b's modes are 6b .. 6b + 5 (WAMIT's numbering for several bodies), each body
+// has its own lid as above. Symmetry planes are not used (every mesh is expanded): a mirror image
+// of one body's mode is a mode of that body only when each body is symmetric by itself.
+BoundarySurface build_boundary_surface(const std::vector<meshes::Mesh>& bodies,
+                                       const SolverOptions& options);
+
+// InputError naming `what` (the mean drift, the field points, the source formulation: derived
+// for one body's six modes) when `surface` holds several bodies.
+void require_one_body(const BoundarySurface& surface, const std::string& what);
 
 }  // namespace hydrobem::panel

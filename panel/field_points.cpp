@@ -73,6 +73,7 @@ FieldPointPotentials field_point_potentials(const BoundarySurface& surface,
                                             const std::vector<double>& headings_deg,
                                             const std::vector<Eigen::Vector3d>& points,
                                             const SolverOptions& options) {
+  require_one_body(surface, "the field point potential");
   const SymmetryGroup group(surface.symmetry);
   const auto nh = static_cast<Eigen::Index>(headings_deg.size());
   if (result.diffraction_potential.size() != static_cast<std::size_t>(group.size()) ||

@@ -22,10 +22,12 @@ using Vec3 = Eigen::Vector3d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr Complex kI(0.0, 1.0);
 
-// The modes (0..5) of each symmetry class.
-std::vector<std::vector<int>> modes_by_class(const SymmetryGroup& group) {
+// The modes of each symmetry class.
+std::vector<std::vector<int>> modes_by_class(const SymmetryGroup& group, int modes) {
   std::vector<std::vector<int>> out(static_cast<std::size_t>(group.size()));
-  for (int mode = 0; mode < 6; ++mode) out[static_cast<std::size_t>(group.mode_class(mode))].push_back(mode);
+  for (int mode = 0; mode < modes; ++mode) {
+    out[static_cast<std::size_t>(group.mode_class(mode))].push_back(mode);
+  }
   return out;
 }
 
@@ -132,7 +134,7 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   green.K = omega * omega / options.g;
   green.depth = options.depth;
   green.quadrature_tolerance = options.quadrature_tolerance;
-  const auto class_modes = modes_by_class(group);
+  const auto class_modes = modes_by_class(group, surface.modes());
   // The radiation right-hand sides -S n_j come out of the assembly; S itself is never stored.
   std::vector<ClassSystem> systems =
       assemble_influence_matrices(surface, group, green, class_normals(surface, class_modes));
@@ -144,12 +146,16 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   std::vector<IncidentWave> waves;
   for (double beta : headings_deg) waves.push_back(IncidentWave::make(omega, beta, options.depth, options.g));
 
+  const int modes = surface.modes();
   FrequencyResult result;
   result.omega = omega;
-  result.excitation.setZero(6, nh);
-  result.froude_krylov.setZero(6, nh);
-  result.haskind.setZero(6, nh);
-  result.radiation_potential.setZero(nb, 6);
+  result.added_mass.setZero(modes, modes);
+  result.damping.setZero(modes, modes);
+  result.far_field_damping.setZero(modes);
+  result.excitation.setZero(modes, nh);
+  result.froude_krylov.setZero(modes, nh);
+  result.haskind.setZero(modes, nh);
+  result.radiation_potential.setZero(nb, modes);
   result.diffraction_potential.resize(static_cast<std::size_t>(group.size()));
   for (int c = 0; c < group.size(); ++c) {
     const std::vector<int>& modes = class_modes[static_cast<std::size_t>(c)];
@@ -201,7 +207,7 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   }
   // The energy-flux check of every mode, the modes in parallel (each is a serial sum).
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < modes; ++j) {
     result.far_field_damping[j] =
         std::isfinite(options.depth)
             ? std::numeric_limits<double>::quiet_NaN()
@@ -212,17 +218,17 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   return result;
 }
 
-Matrix6d limit_added_mass(const BoundarySurface& surface, GreenFunctionChoice::Kind limit,
+Eigen::MatrixXd limit_added_mass(const BoundarySurface& surface, GreenFunctionChoice::Kind limit,
                           const SolverOptions& options) {
   HYDROBEM_VERIFY(limit != GreenFunctionChoice::Kind::Wave, "not a limit");
   const SymmetryGroup group(surface.symmetry);
   GreenFunctionChoice green;
   green.kind = limit;
   green.depth = options.depth;  // finite depth: the sea-bed images (green/finite_depth_limits.hpp)
-  const auto class_modes = modes_by_class(group);
+  const auto class_modes = modes_by_class(group, surface.modes());
   std::vector<ClassSystem> systems =
       assemble_influence_matrices(surface, group, green, class_normals(surface, class_modes));
-  Matrix6d added_mass = Matrix6d::Zero();
+  Eigen::MatrixXd added_mass = Eigen::MatrixXd::Zero(surface.modes(), surface.modes());
   for (int c = 0; c < group.size(); ++c) {
     const std::vector<int>& modes = class_modes[static_cast<std::size_t>(c)];
     ClassSystem& system = systems[static_cast<std::size_t>(c)];

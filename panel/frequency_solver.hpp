@@ -1,8 +1,10 @@
 #pragma once
-// The frequency-domain solution for one rigid body: per frequency, one assembly and one LU
-// factorisation per symmetry class serve the 6 radiation problems and every diffraction heading.
+// The frequency-domain solution for one rigid body or several (BoundarySurface::modes(): 6 per
+// body): per frequency, one assembly and one LU factorisation per symmetry class serve every
+// radiation problem and every diffraction heading.
 //
-// Outputs, dimensional and about the body origin (DESIGN.md conventions, e^{iwt}):
+// Outputs, dimensional and about the global origin (DESIGN.md conventions, e^{iwt}), modes x
+// modes and modes x headings, mode 6b + j being rigid mode j of body b:
 //   A - i B / w = -rho int_S phi_j n_i dS      (phi_j: radiation potential per unit velocity,
 //                                              dphi_j/dn = n_j, n into the fluid)
 //   X_i = i w rho int_S phi_D n_i dS           (phi_D = phi_I + phi_S, diffraction potential;
@@ -25,13 +27,13 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 struct FrequencyResult {
   double omega = 0.0;  // rad/s
-  Matrix6d added_mass = Matrix6d::Zero();  // kg, kg m, kg m^2
-  Matrix6d damping = Matrix6d::Zero();     // kg/s, ...
-  // 6 x headings, per unit wave amplitude (N/m, N m/m).
+  Eigen::MatrixXd added_mass;  // modes x modes: kg, kg m, kg m^2
+  Eigen::MatrixXd damping;     // kg/s, ...
+  // modes x headings, per unit wave amplitude (N/m, N m/m).
   Eigen::MatrixXcd excitation, froude_krylov, scattering, haskind;
   // Checks that need no reference (deep water): B_jj from the radiated energy flux
-  // (panel/far_field.hpp); NaN in finite depth.
-  Eigen::Matrix<double, 6, 1> far_field_damping = Eigen::Matrix<double, 6, 1>::Zero();
+  // (panel/far_field.hpp), one per mode; NaN in finite depth.
+  Eigen::VectorXd far_field_damping;
   // Radiation potentials per unit velocity on the stored body panels (column j: mode j, of its
   // own symmetry class).
   Eigen::MatrixXcd radiation_potential;
@@ -48,8 +50,9 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
                                 const std::vector<double>& headings_deg,
                                 const SolverOptions& options);
 
-// Added mass in the limits K -> 0 (Kind::ZeroFrequency) or K -> inf (Kind::InfiniteFrequency).
-Matrix6d limit_added_mass(const BoundarySurface& surface, GreenFunctionChoice::Kind limit,
+// Added mass in the limits K -> 0 (Kind::ZeroFrequency) or K -> inf (Kind::InfiniteFrequency),
+// modes x modes.
+Eigen::MatrixXd limit_added_mass(const BoundarySurface& surface, GreenFunctionChoice::Kind limit,
                           const SolverOptions& options);
 
 // Throws InputError naming the panel count and the memory needed when the matrices of one

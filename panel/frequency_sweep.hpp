@@ -27,8 +27,8 @@ struct FailedFrequency {
 
 struct SweepResult {
   std::vector<FrequencyResult> solved;  // in the order of the request, failed ones left out
-  std::optional<Matrix6d> added_mass_zero;
-  std::optional<Matrix6d> added_mass_infinite;
+  std::optional<Eigen::MatrixXd> added_mass_zero;      // modes x modes
+  std::optional<Eigen::MatrixXd> added_mass_infinite;
   std::vector<FailedFrequency> failed;
 };
 

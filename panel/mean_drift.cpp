@@ -432,6 +432,7 @@ KochinSamples disturbance_kochin_function(const BoundarySurface& surface,
                                           double heading_deg, const Eigen::VectorXcd& motion,
                                           const SolverOptions& options, int angles) {
   HYDROBEM_VERIFY(!std::isfinite(options.depth), "the Kochin function is for deep water");
+  require_one_body(surface, "the Kochin function");
   const SymmetryGroup group(surface.symmetry);
   const std::vector<FullPanel> panels = unfold(surface, group);
   const double K = result.omega * result.omega / options.g;
@@ -453,6 +454,7 @@ MeanDrift compute_mean_drift(const BoundarySurface& surface, const FrequencyResu
                              const Eigen::MatrixXcd& motions, const Matrix6d& mass,
                              const SolverOptions& options, const MeanDriftOptions& drift) {
   drift.validate();
+  require_one_body(surface, "the mean drift");
   const auto nh = static_cast<Eigen::Index>(headings_deg.size());
   if (motions.rows() != 6 || motions.cols() != nh) {
     throw InputError("", 0, "motions",

@@ -126,6 +126,7 @@ SourceSolution solve_source_formulation(const BoundarySurface& surface, double o
                                         const std::vector<double>& headings_deg,
                                         const SolverOptions& options) {
   HYDROBEM_VERIFY(omega > 0.0, "omega = " << omega);
+  require_one_body(surface, "the source formulation");
   const SymmetryGroup group(surface.symmetry);
   const double K = omega * omega / options.g;
   const SourceKernel kernel(K, options.depth);

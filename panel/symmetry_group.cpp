@@ -26,8 +26,9 @@ double SymmetryGroup::character(int cls, int image) const {
   return sign;
 }
 
-int SymmetryGroup::mode_class(int mode) const {
-  HYDROBEM_VERIFY(mode >= 0 && mode < 6, "mode " << mode);
+int SymmetryGroup::mode_class(int body_mode) const {
+  HYDROBEM_VERIFY(body_mode >= 0, "mode " << body_mode);
+  const int mode = body_mode % 6;
   // Antisymmetric about y = 0: sway, roll, yaw. Antisymmetric about x = 0: surge, pitch, yaw.
   constexpr std::array<bool, 6> anti_y{false, true, false, true, false, true};
   constexpr std::array<bool, 6> anti_x{true, false, false, false, true, true};

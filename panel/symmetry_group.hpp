@@ -34,7 +34,7 @@ class SymmetryGroup {
   Eigen::Vector3d reflect(const Eigen::Vector3d& x, int image) const;
   // +1 or -1: how a solution of class c changes under mirror m.
   double character(int cls, int image) const;
-  // The class of rigid-body mode j (0..5: surge..yaw).
+  // The class of rigid-body mode j (0..5: surge..yaw; mode 6b + j of body b is mode j).
   int mode_class(int mode) const;
   // Projects a function sampled at the images of a point, f[m] = f(image m of x), onto class c:
   // (1/n) sum_m character(c, m) f[m]. The classes' parts add up to f(x).
