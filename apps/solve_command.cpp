@@ -30,6 +30,11 @@ struct SolveArguments {
   bool json = false;
 };
 
+// The RAO line of the summary: not computed when the .frc's IOPTN(4) = 0.
+std::string rao_text(const RunSpec& spec, const RunResult& r) {
+  return spec.wamit_files.motions ? r.raos.brief_report() : "not computed (IOPTN(4) = 0)";
+}
+
 std::string depth_text(double depth) {
   return std::isinf(depth) ? "infinite" : std::to_string(depth) + " m";
 }
@@ -72,7 +77,7 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                      {"headings", spec.headings_deg},
                      {"volume", r.hydrostatics.volume},
                      {"mass", r.hydrostatics.mass},
-                     {"rao", r.raos.brief_report()},
+                     {"rao", rao_text(spec, r)},
                      {"rao_failures", rao_failures},
                      {"sweep_time_s", r.solve_seconds},
                      {"wall_time_s", wall},
@@ -98,7 +103,7 @@ void print_summary(const RunSpec& spec, const RunResult& r,
               spec.omega.size(), spec.omega.front(), spec.omega.back());
   std::printf("  headings     %zu (%g to %g deg)\n", spec.headings_deg.size(),
               spec.headings_deg.front(), spec.headings_deg.back());
-  std::printf("  RAOs         %s\n", r.raos.brief_report().c_str());
+  std::printf("  RAOs         %s\n", rao_text(spec, r).c_str());
   std::printf("  wall time    %.1f s (frequency sweep %.1f s)\n", wall, r.solve_seconds);
   std::printf("  files        %zu in %s\n", files.size(), spec.output_folder.string().c_str());
   for (const auto& f : files) std::printf("               %s\n", f.filename().string().c_str());

@@ -99,6 +99,9 @@ TEST(WamitRoute, NoMotionsAskedAndNoRadiiGivenWritesTheTablesAndStopsThere) {
   const CommandResult r = solve(pot, folder / "out");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("singular"), std::string::npos) << r.err;
+  const CommandResult summary = run_hydrobem("solve --json \"" + pot.string() + "\" -o \"" +
+                                                 (folder / "out").string() + "\"", folder);
+  EXPECT_NE(summary.out.find("\"rao\": \"not computed (IOPTN(4) = 0)\""), std::string::npos) << summary.out;
   EXPECT_TRUE(fs::exists(folder / "out/s.1"));
   EXPECT_TRUE(fs::exists(folder / "out/s.3"));
   EXPECT_TRUE(fs::exists(folder / "out/s.hst"));
