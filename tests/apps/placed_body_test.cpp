@@ -4,12 +4,15 @@
 // moments and rotations about the body origin; a heading XBODY(4) and a horizontal offset give
 // the unmoved body's tables in body axes, the excitation phase-shifted to the global origin; a
 // placement that makes no sense is refused before anything is solved.
+#include <array>
 #include <cmath>
 #include <complex>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -31,8 +34,8 @@ namespace fs = std::filesystem;
 constexpr double kSameRun = 1e-7;
 
 struct Case {
-  double hbot = -1.0;                  // HBOT: <= 0 deep water
-  std::vector<double> per{1.0, 2.0};   // omega (rad/s, IPERIN = 2); -1 and 0: the limits
+  double hbot = -1.0;                 // HBOT: <= 0 deep water
+  std::vector<double> per{1.0, 2.0};  // omega (rad/s, IPERIN = 2); -1 and 0: the limits
   std::vector<double> headings{0.0};
   std::array<double, 4> xbody{};
   int irr = 0;
@@ -46,20 +49,23 @@ fs::path write_case(const fs::path& folder, const std::string& name, const meshe
   fs::create_directories(folder);
   meshes::write_gdf(mesh, (folder / (name + ".gdf")).string());
   std::ofstream pot(folder / (name + ".pot"));
-  pot << name << " (placed body test)\n" << c.hbot << "  HBOT\n1 1  IRAD IDIFF\n"
+  pot << name << " (placed body test)\n"
+      << c.hbot << "  HBOT\n1 1  IRAD IDIFF\n"
       << c.per.size() << "  NPER\n";
   for (double v : c.per) pot << v << " ";
   pot << "\n" << c.headings.size() << "  NBETA\n";
   for (double b : c.headings) pot << b << " ";
   pot.precision(17);
-  pot << "\n1  NBODY\n" << name << ".gdf\n"
+  pot << "\n1  NBODY\n"
+      << name << ".gdf\n"
       << c.xbody[0] << " " << c.xbody[1] << " " << c.xbody[2] << " " << c.xbody[3]
       << "  XBODY\n1 1 1 1 1 1  IMODE\n";
   std::ofstream cfg(folder / (name + ".cfg"));
   cfg << "IRR=" << c.irr << "\nIPERIN=2\nILOG=1\nNUMHDR=0\n";
   std::ofstream frc(folder / (name + ".frc"));
   if (c.frc.empty()) {
-    frc << name << ".frc\n1 0 1 1 0 0 0 0 0  IOPTN\n" << c.vcg << "  VCG\n0.4 0 0\n0 0.4 0\n0 0 0.4\n0\n0\n";
+    frc << name << ".frc\n1 0 1 1 0 0 0 0 0  IOPTN\n"
+        << c.vcg << "  VCG\n0.4 0 0\n0 0.4 0\n0 0 0.4\n0\n0\n";
   } else {
     frc << c.frc;
   }
@@ -74,7 +80,8 @@ app::RunResult solve(const fs::path& pot) {
 meshes::Mesh lidded_hemisphere() {
   meshes::LidOptions lid;
   lid.panel_size = 0.2;
-  return meshes::add_lid(meshes::read_gdf(test_data("wamit/01_hemisphere_R1_deep_quarter/sphere.GDF").string()), lid);
+  return meshes::add_lid(
+      meshes::read_gdf(test_data("wamit/01_hemisphere_R1_deep_quarter/sphere.GDF").string()), lid);
 }
 
 meshes::Mesh raised(const meshes::Mesh& mesh, double c) {
@@ -109,13 +116,15 @@ TEST(PlacedBody, LidPanelsOfAGdfWithItsWaterlineAtZcAreRecognisedAfterXbodyPlace
   const rao::HydroDatabase& b = placed.database;
   ASSERT_EQ(a.frequency_count(), 2u);
   ASSERT_EQ(b.frequency_count(), 2u);
-  ASSERT_TRUE(a.added_mass_zero && a.added_mass_infinite && b.added_mass_zero && b.added_mass_infinite);
+  ASSERT_TRUE(a.added_mass_zero && a.added_mass_infinite && b.added_mass_zero &&
+              b.added_mass_infinite);
 
   // Moments and rotations about the body origin O' = (0, 0, -c): a pitch about O' moves the
   // global origin forward by c theta, and a moment about O' is M + c F_x, so
   //   A'15 = A15 + c A11,  A'55 = A55 + c (A15 + A51) + c^2 A11,  X'5 = X5 + c X1;
   // translations are the same.
-  const auto check_matrix = [&](const Eigen::MatrixXd& g, const Eigen::MatrixXd& p, const std::string& what) {
+  const auto check_matrix = [&](const Eigen::MatrixXd& g, const Eigen::MatrixXd& p,
+                                const std::string& what) {
     const double tol = kSameRun * scale(g);
     for (int i : {0, 1, 2}) {
       for (int j : {0, 1, 2}) EXPECT_NEAR(p(i, j), g(i, j), tol) << what << " " << i + 1 << j + 1;
@@ -138,8 +147,10 @@ TEST(PlacedBody, LidPanelsOfAGdfWithItsWaterlineAtZcAreRecognisedAfterXbodyPlace
   }
   // Hydrostatics about O': the same waterplane; the COB and COG c higher in body coordinates;
   // with m = rho V their terms of C55, rho g V zB - m g zG, move together.
-  EXPECT_NEAR(placed.hydrostatics.volume, level.hydrostatics.volume, 1e-12 * level.hydrostatics.volume);
-  EXPECT_NEAR(placed.hydrostatics.center_of_buoyancy.z(), level.hydrostatics.center_of_buoyancy.z() + c, 1e-12);
+  EXPECT_NEAR(placed.hydrostatics.volume, level.hydrostatics.volume,
+              1e-12 * level.hydrostatics.volume);
+  EXPECT_NEAR(placed.hydrostatics.center_of_buoyancy.z(),
+              level.hydrostatics.center_of_buoyancy.z() + c, 1e-12);
   const double c33 = (*a.restoring)(2, 2);
   EXPECT_NEAR((*b.restoring)(2, 2), c33, 1e-12 * c33);
   EXPECT_NEAR((*b.restoring)(4, 4), (*a.restoring)(4, 4), 1e-12 * c33);
@@ -174,15 +185,19 @@ TEST(PlacedBody, HeadingAndOffsetGiveTheUnmovedBodysTablesInBodyAxesWithTheGloba
     ASSERT_EQ(b->frequency_count(), a.frequency_count());
     const bool offset = b == &moved.database;
     for (std::size_t f = 0; f < a.frequency_count(); ++f) {
-      EXPECT_LE(scale(Eigen::MatrixXd(b->added_mass[f] - a.added_mass[f])), kSameRun * scale(a.added_mass[f]));
-      EXPECT_LE(scale(Eigen::MatrixXd(b->damping[f] - a.damping[f])), kSameRun * scale(a.damping[f]));
+      EXPECT_LE(scale(Eigen::MatrixXd(b->added_mass[f] - a.added_mass[f])),
+                kSameRun * scale(a.added_mass[f]));
+      EXPECT_LE(scale(Eigen::MatrixXd(b->damping[f] - a.damping[f])),
+                kSameRun * scale(a.damping[f]));
       const double k_wave = a.omega[f] * a.omega[f] / a.g;
       const double beta = 110.0 * std::numbers::pi / 180.0;
       const std::complex<double> shift =
-          offset ? std::exp(std::complex<double>(0.0, -k_wave * (3.0 * std::cos(beta) - 2.0 * std::sin(beta))))
+          offset ? std::exp(std::complex<double>(
+                       0.0, -k_wave * (3.0 * std::cos(beta) - 2.0 * std::sin(beta))))
                  : 1.0;
       const Eigen::MatrixXcd expected = a.excitation[f] * shift;
-      EXPECT_LE(scale(Eigen::MatrixXcd(b->excitation[f] - expected)), kSameRun * scale(a.excitation[f]))
+      EXPECT_LE(scale(Eigen::MatrixXcd(b->excitation[f] - expected)),
+                kSameRun * scale(a.excitation[f]))
           << (offset ? "moved" : "turned") << " at omega " << a.omega[f];
     }
     EXPECT_LE(scale(Eigen::MatrixXd(*b->restoring - *a.restoring)), 1e-9 * scale(*a.restoring));
@@ -192,8 +207,8 @@ TEST(PlacedBody, HeadingAndOffsetGiveTheUnmovedBodysTablesInBodyAxesWithTheGloba
 // `hydrobem solve` on a placement that makes no sense: exit 1, the reason, no table written.
 void expect_refused(const fs::path& pot, const std::string& reason) {
   const auto out = pot.parent_path() / "out";
-  const CommandResult r =
-      run_hydrobem("solve --quiet \"" + pot.string() + "\" -o \"" + out.string() + "\"", pot.parent_path());
+  const CommandResult r = run_hydrobem(
+      "solve --quiet \"" + pot.string() + "\" -o \"" + out.string() + "\"", pot.parent_path());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("XBODY(1-4)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;

@@ -50,14 +50,17 @@ TEST(WamitRoute, OldPotLayoutGivenDirectlyTakesItsGdfFromFnamesWamBesideIt) {
 
   const CommandResult old_run = solve(pot, folder / "old_out");
   ASSERT_EQ(old_run.exit_code, 0) << old_run.err;
-  const CommandResult standard = solve(test_data("runs/sphere_two_frequencies.pot"), folder / "std_out");
+  const CommandResult standard =
+      solve(test_data("runs/sphere_two_frequencies.pot"), folder / "std_out");
   ASSERT_EQ(standard.exit_code, 0) << standard.err;
   const rao::WamitScaling scaling{1025.0, 9.80665, 1.0};
-  const rao::HydroDatabase a = rao::read_wamit_tables(folder / "std_out/sphere_two_frequencies", scaling);
+  const rao::HydroDatabase a =
+      rao::read_wamit_tables(folder / "std_out/sphere_two_frequencies", scaling);
   const rao::HydroDatabase b = rao::read_wamit_tables(folder / "old_out/old", scaling);
   ASSERT_EQ(b.frequency_count(), 2u);
   for (std::size_t f = 0; f < 2; ++f) {
-    const double sa = a.added_mass[f].cwiseAbs().maxCoeff(), sx = a.excitation[f].cwiseAbs().maxCoeff();
+    const double sa = a.added_mass[f].cwiseAbs().maxCoeff(),
+                 sx = a.excitation[f].cwiseAbs().maxCoeff();
     EXPECT_LE((b.added_mass[f] - a.added_mass[f]).cwiseAbs().maxCoeff(), kWamitDigits * sa);
     EXPECT_LE((b.excitation[f] - a.excitation[f]).cwiseAbs().maxCoeff(), kWamitDigits * sx);
   }
@@ -83,7 +86,8 @@ TEST(WamitRoute, OldPotLayoutWithoutAGdfNameIsAnErrorNamingThePotNeverAnEmptyFil
 // The hemisphere of sphere_two_frequencies.pot with the .frc `frc` (IALTFRC = 1).
 fs::path write_frc_case(const fs::path& folder, const std::string& frc) {
   for (const char* ext : {".pot", ".cfg"}) {
-    fs::copy_file(test_data(std::string("runs/sphere_two_frequencies") + ext), folder / (std::string("s") + ext));
+    fs::copy_file(test_data(std::string("runs/sphere_two_frequencies") + ext),
+                  folder / (std::string("s") + ext));
   }
   fs::copy_file(test_data("runs/sphere.gdf"), folder / "sphere.gdf");
   std::ofstream(folder / "s.frc") << frc;
@@ -94,14 +98,16 @@ TEST(WamitRoute, NoMotionsAskedAndNoRadiiGivenWritesTheTablesAndStopsThere) {
   // IOPTN(4) = 0 and every radius of gyration 0: no inertia in roll, pitch and yaw, so the
   // equations of motion are singular; WAMIT writes .1 and .3 and stops, and so do we.
   const auto folder = scratch_folder();
-  const fs::path pot = write_frc_case(folder, "no motions\n1 0 1 0 0 0 0 0 0  IOPTN\n0.0\n"
-                                              "0 0 0\n0 0 0\n0 0 0\n0\n0\n");
+  const fs::path pot = write_frc_case(folder,
+                                      "no motions\n1 0 1 0 0 0 0 0 0  IOPTN\n0.0\n"
+                                      "0 0 0\n0 0 0\n0 0 0\n0\n0\n");
   const CommandResult r = solve(pot, folder / "out");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("singular"), std::string::npos) << r.err;
-  const CommandResult summary = run_hydrobem("solve --json \"" + pot.string() + "\" -o \"" +
-                                                 (folder / "out").string() + "\"", folder);
-  EXPECT_NE(summary.out.find("\"rao\": \"not computed (IOPTN(4) = 0)\""), std::string::npos) << summary.out;
+  const CommandResult summary = run_hydrobem(
+      "solve --json \"" + pot.string() + "\" -o \"" + (folder / "out").string() + "\"", folder);
+  EXPECT_NE(summary.out.find("\"rao\": \"not computed (IOPTN(4) = 0)\""), std::string::npos)
+      << summary.out;
   EXPECT_TRUE(fs::exists(folder / "out/s.1"));
   EXPECT_TRUE(fs::exists(folder / "out/s.3"));
   EXPECT_TRUE(fs::exists(folder / "out/s.hst"));
@@ -113,8 +119,9 @@ TEST(WamitRoute, NoMotionsAskedAndNoRadiiGivenWritesTheTablesAndStopsThere) {
 TEST(WamitRoute, EachSwitchLeavesItsOutputOut) {
   // .1 off, .2 on, .3 off, motions on (radii 0.4): .2 and .4 only among the tables.
   const auto folder = scratch_folder();
-  const fs::path pot = write_frc_case(folder, "switches\n0 1 0 1 0 0 0 0 0  IOPTN\n0.0\n"
-                                              "0.4 0 0\n0 0.4 0\n0 0 0.4\n0\n0\n");
+  const fs::path pot = write_frc_case(folder,
+                                      "switches\n0 1 0 1 0 0 0 0 0  IOPTN\n0.0\n"
+                                      "0.4 0 0\n0 0.4 0\n0 0 0.4\n0\n0\n");
   const CommandResult r = solve(pot, folder / "out");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(folder / "out/s.1"));

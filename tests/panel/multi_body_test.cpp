@@ -114,7 +114,8 @@ TEST(MultiBody, TwoBodiesMeshedAsOneGiveTheSumOfTheirSeparateModes) {
   const auto asymmetry = [](const Eigen::MatrixXd& m) { return largest(m - m.transpose()); };
   const double within = std::max(asymmetry(r2.added_mass.topLeftCorner(6, 6)),
                                  asymmetry(r2.added_mass.bottomRightCorner(6, 6)));
-  const double across = largest(r2.added_mass.block(0, 6, 6, 6) - r2.added_mass.block(6, 0, 6, 6).transpose());
+  const double across =
+      largest(r2.added_mass.block(0, 6, 6, 6) - r2.added_mass.block(6, 0, 6, 6).transpose());
   EXPECT_LE(across, std::max(2.0 * within, 1e-3 * largest(r2.added_mass.block(0, 6, 6, 6))))
       << "within " << within;
 }
