@@ -30,6 +30,11 @@ struct SolveArguments {
   bool json = false;
 };
 
+// The RAO line of the summary: not computed when the .frc's IOPTN(4) = 0.
+std::string rao_text(const RunSpec& spec, const RunResult& r) {
+  return spec.wamit_files.motions ? r.raos.brief_report() : "not computed (IOPTN(4) = 0)";
+}
+
 std::string depth_text(double depth) {
   return std::isinf(depth) ? "infinite" : std::to_string(depth) + " m";
 }
@@ -51,7 +56,9 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
   for (const auto& f : r.failed) failed.push_back({{"omega", f.omega}, {"reason", f.reason}});
   nlohmann::json rao_failures = nlohmann::json::array();
   for (const auto& f : r.raos.failures) {
-    rao_failures.push_back({{"omega", f.omega}, {"heading_deg", f.heading_deg}, {"reason", f.reason}});
+    rao_failures.push_back({{"omega", f.omega},
+                            {"heading_deg", f.heading_deg ? nlohmann::json(*f.heading_deg) : nlohmann::json()},
+                            {"reason", f.reason}});
   }
   nlohmann::json file_list = nlohmann::json::array();
   for (const auto& f : files) file_list.push_back(f.string());
@@ -70,7 +77,7 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                      {"headings", spec.headings_deg},
                      {"volume", r.hydrostatics.volume},
                      {"mass", r.hydrostatics.mass},
-                     {"rao", r.raos.brief_report()},
+                     {"rao", rao_text(spec, r)},
                      {"rao_failures", rao_failures},
                      {"sweep_time_s", r.solve_seconds},
                      {"wall_time_s", wall},
@@ -96,7 +103,7 @@ void print_summary(const RunSpec& spec, const RunResult& r,
               spec.omega.size(), spec.omega.front(), spec.omega.back());
   std::printf("  headings     %zu (%g to %g deg)\n", spec.headings_deg.size(),
               spec.headings_deg.front(), spec.headings_deg.back());
-  std::printf("  RAOs         %s\n", r.raos.brief_report().c_str());
+  std::printf("  RAOs         %s\n", rao_text(spec, r).c_str());
   std::printf("  wall time    %.1f s (frequency sweep %.1f s)\n", wall, r.solve_seconds);
   std::printf("  files        %zu in %s\n", files.size(), spec.output_folder.string().c_str());
   for (const auto& f : files) std::printf("               %s\n", f.filename().string().c_str());
@@ -133,10 +140,7 @@ void run_solve(const SolveArguments& args) {
     print_summary(spec, result, files, wall);
   }
   if (!result.failed.empty()) print_warning(failures_text(result));
-  for (const auto& f : result.raos.failures) {
-    print_warning("RAO at omega = " + std::to_string(f.omega) + " rad/s, heading " +
-                  std::to_string(f.heading_deg) + " deg: " + f.reason);
-  }
+  for (const auto& f : result.raos.failures) print_warning("RAO at " + f.describe());
   if (!result.failed.empty() || !result.raos.failures.empty()) throw CLI::RuntimeError(2);
 }
 
