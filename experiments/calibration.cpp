@@ -79,7 +79,7 @@ std::vector<int> coupled_modes(Mode mode) {
 double model_natural_period(const ShipModel& ship, Mode mode) {
   require_roll_or_pitch(mode);
   const int j = index(mode);
-  const double inertia = ship.mass_matrix()(j, j) + ship.hydrodynamics->memory.added_mass_infinite(j, j);
+  const double inertia = ship.mass_matrix()(j, j) + ship.hydrodynamics->radiation.added_mass_infinite(j, j);
   const double c = (ship.restoring() + ship.springs)(j, j);
   if (!(c > 0.0)) throw NumericalError(to_string(mode) + " has no positive restoring (C = " + std::to_string(c) + "): no natural period");
   double omega = std::sqrt(c / inertia);

@@ -11,7 +11,7 @@ constexpr double kPi = std::numbers::pi;
 
 // (M + A_inf) and C of mode j: the inertia and stiffness the scales are built from.
 double inertia(const ShipModel& ship, int j) {
-  return ship.mass_matrix()(j, j) + ship.hydrodynamics->memory.added_mass_infinite(j, j);
+  return ship.mass_matrix()(j, j) + ship.hydrodynamics->radiation.added_mass_infinite(j, j);
 }
 double stiffness(const ShipModel& ship, int j) { return (ship.restoring() + ship.springs)(j, j); }
 

@@ -40,7 +40,7 @@ double start_up_time(const Experiment& experiment, const ShipModel& ship) {
   double longest = 0.0;
   for (int j : {2, 3, 4}) {
     if (!(stiffness(j, j) > 0.0)) continue;
-    double inertia = mass(j, j) + h.memory.added_mass_infinite(j, j);
+    double inertia = mass(j, j) + h.radiation.added_mass_infinite(j, j);
     const double natural = std::sqrt(stiffness(j, j) / inertia);
     inertia = mass(j, j) + h.added_mass(natural)(j, j);
     double rms = 0.0;

@@ -121,7 +121,7 @@ Matrix6d ShipModel::restoring() const {
 timedomain::BodyModel ShipModel::body() const {
   timedomain::BodyModel body;
   body.mass = mass_matrix();
-  body.added_mass_infinite = hydrodynamics->memory.added_mass_infinite.topLeftCorner(6, 6);
+  body.added_mass_infinite = hydrodynamics->radiation.added_mass_infinite;
   body.restoring = restoring();
   body.radiation = hydrodynamics->radiation;
   return body;
@@ -144,7 +144,7 @@ Matrix6cd ShipModel::impedance(double omega, RadiationModel radiation) const {
     return (-omega * omega * (m + h.added_mass(omega))).cast<std::complex<double>>() +
            i * omega * (h.damping(omega) + viscous).cast<std::complex<double>>() + stiffness.cast<std::complex<double>>();
   }
-  const Matrix6d a_inf = hydrodynamics->memory.added_mass_infinite.topLeftCorner(6, 6);
+  const Matrix6d a_inf = hydrodynamics->radiation.added_mass_infinite;
   const Matrix6cd kernel = hydrodynamics->radiation.transfer(omega).topLeftCorner(6, 6);
   return (-omega * omega * (m + a_inf) + stiffness).cast<std::complex<double>>() + i * omega * (kernel + viscous.cast<std::complex<double>>());
 }

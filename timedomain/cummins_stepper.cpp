@@ -1,5 +1,7 @@
 #include "timedomain/cummins_stepper.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -35,28 +37,32 @@ void advance(const State& y, double h, const State& d, State& out) {
   out.q = y.q + h * d.q;
 }
 
-// The radiation model laid out for the inner loop: real arrays (structure of arrays) and runs of
-// consecutive terms that share one velocity input and one force output. The fit emits each
-// kernel K_ij's terms together, so a run is one K_ij: a small independent state-space model
-// whose update needs one velocity and adds to one force, with no gather or scatter per term.
+// The radiation model laid out for the inner loop: real arrays (structure of arrays), one state
+// per term and input mode, the terms one after the other. A term's states share its pole and
+// gain; its outputs are the weights R times y_j = Re(c z_j) (radiation_state_space.hpp).
 struct RadiationLayout {
-  struct Run {
-    Eigen::Index begin = 0, end = 0;
-    int input = 0, output = 0;
+  struct Term {
+    Eigen::Index begin = 0;     // first state
+    int size = 0;               // modes of its group
+    double a = 0, b = 0;        // p = a + ib
+    double c_re = 0, c_im = 0;  // c
+    std::array<int, 6> modes{};
+    Eigen::Index weights = 0;   // first of size x size weights (column-major) in `weights`
   };
-  Eigen::VectorXd a, b, c_re, c_im;  // lambda = a + ib, c = c_re + i c_im
-  std::vector<Run> runs;
+  std::vector<Term> terms;
+  std::vector<double> weights;
+  Eigen::Index states = 0;
 
   explicit RadiationLayout(const RadiationStateSpace& model) {
-    const auto n = static_cast<Eigen::Index>(model.size());
-    a.resize(n), b.resize(n), c_re.resize(n), c_im.resize(n);
-    for (Eigen::Index r = 0; r < n; ++r) {
-      const auto k = static_cast<std::size_t>(r);
-      a[r] = model.pole[k].real(), b[r] = model.pole[k].imag();
-      c_re[r] = model.residue[k].real(), c_im[r] = model.residue[k].imag();
-      if (runs.empty() || runs.back().input != model.input[k] || runs.back().output != model.output[k])
-        runs.push_back({r, r, model.input[k], model.output[k]});
-      runs.back().end = r + 1;
+    for (const RadiationTerm& t : model.terms) {
+      Term term;
+      term.begin = states, term.size = static_cast<int>(t.modes.size());
+      term.a = t.pole.real(), term.b = t.pole.imag(), term.c_re = t.gain.real(), term.c_im = t.gain.imag();
+      std::copy(t.modes.begin(), t.modes.end(), term.modes.begin());
+      term.weights = static_cast<Eigen::Index>(weights.size());
+      weights.insert(weights.end(), t.weights.data(), t.weights.data() + t.weights.size());
+      states += term.size;
+      terms.push_back(term);
     }
   }
 };
@@ -70,22 +76,25 @@ class Dynamics {
         external_(external),
         excitation_(excitation) {}
 
-  // dz_r/dt = lambda_r z_r + xdot_j and mu_i += Re(c_r z_r), in real arithmetic per run.
+  // dz_rj/dt = p_r z_rj + xdot_j and mu_i += sum_j R_r,ij Re(c_r z_rj), in real arithmetic.
   void derivative(double t, const State& y, State& d) const {
     Vector6d memory = Vector6d::Zero();
-    const double *a = radiation_.a.data(), *b = radiation_.b.data();
-    const double *c_re = radiation_.c_re.data(), *c_im = radiation_.c_im.data();
     const double *p = y.p.data(), *q = y.q.data();
     double *dp = d.p.data(), *dq = d.q.data();
-    for (const auto& run : radiation_.runs) {
-      const double velocity = y.v[run.input];
-      double sum = 0.0;
-      for (Eigen::Index r = run.begin; r < run.end; ++r) {
-        sum += c_re[r] * p[r] - c_im[r] * q[r];
-        dp[r] = a[r] * p[r] - b[r] * q[r] + velocity;
-        dq[r] = b[r] * p[r] + a[r] * q[r];
+    std::array<double, 6> out{};
+    for (const auto& term : radiation_.terms) {
+      const double* r = radiation_.weights.data() + term.weights;
+      for (int j = 0; j < term.size; ++j) {
+        const Eigen::Index s = term.begin + j;
+        out[static_cast<std::size_t>(j)] = term.c_re * p[s] - term.c_im * q[s];
+        dp[s] = term.a * p[s] - term.b * q[s] + y.v[term.modes[static_cast<std::size_t>(j)]];
+        dq[s] = term.b * p[s] + term.a * q[s];
       }
-      memory[run.output] += sum;
+      for (int i = 0; i < term.size; ++i) {
+        double sum = 0.0;
+        for (int j = 0; j < term.size; ++j) sum += r[i + j * term.size] * out[static_cast<std::size_t>(j)];
+        memory[term.modes[static_cast<std::size_t>(i)]] += sum;
+      }
     }
     Vector6d force = external_.evaluate(y.x, y.v, nullptr) - restoring_ * y.x - memory;
     if (excitation_) force += excitation_->at(t);
@@ -126,23 +135,123 @@ double largest_stable_scale(std::complex<double> lambda) {
   return top;
 }
 
-// Eigenvalues of the linearised system (column-major, overwritten copy). LAPACK's dgeev
-// (Hessenberg reduction and multishift QR with aggressive early deflation, no eigenvectors):
-// ~3x faster than Eigen's EigenSolver at the ~560 states of a 6-mode body with radiation memory
+// Eigenvalues (and, when asked, right eigenvectors) of a real matrix: LAPACK's dgeev (Hessenberg
+// reduction and multishift QR with aggressive early deflation): ~3x faster than Eigen's
+// EigenSolver at the ~560 states of a 6-mode body with radiation memory
 // (bench/timedomain_bench.cpp, BM_StabilityCheck).
-Eigen::VectorXcd system_eigenvalues(Eigen::MatrixXd a) {
+Eigen::VectorXcd system_eigenvalues(Eigen::MatrixXd a, Eigen::MatrixXcd* vectors = nullptr) {
   const auto n = static_cast<lapack_int>(a.rows());
   std::vector<double> real(static_cast<std::size_t>(n)), imaginary(static_cast<std::size_t>(n));
-  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', n, a.data(), n, real.data(), imaginary.data(), nullptr,
-                                        1, nullptr, 1);
+  Eigen::MatrixXd right;
+  if (vectors) right.resize(n, n);
+  const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', vectors ? 'V' : 'N', n, a.data(), n, real.data(), imaginary.data(),
+                                        nullptr, 1, vectors ? right.data() : nullptr, vectors ? n : 1);
   if (info != 0) throw NumericalError("the eigenvalues of the linearised system did not converge (LAPACK dgeev info " +
                                       std::to_string(info) + ")");
   Eigen::VectorXcd lambda(n);
   for (lapack_int k = 0; k < n; ++k) lambda[k] = {real[static_cast<std::size_t>(k)], imaginary[static_cast<std::size_t>(k)]};
+  if (vectors) {
+    // dgeev stores a complex pair's vectors as v = right(:, k) +- i right(:, k + 1).
+    vectors->resize(n, n);
+    for (lapack_int k = 0; k < n; ++k) {
+      if (imaginary[static_cast<std::size_t>(k)] == 0.0) {
+        vectors->col(k) = right.col(k).cast<std::complex<double>>();
+      } else {
+        const Eigen::VectorXcd v = right.col(k).cast<std::complex<double>>() + std::complex<double>(0.0, 1.0) * right.col(k + 1);
+        vectors->col(k) = v;
+        vectors->col(k + 1) = v.conjugate();
+        ++k;
+      }
+    }
+  }
   return lambda;
 }
 
+// The linearised system d/dt (x, v, p, q) = S (x, v, p, q) at rest: rows 0-5 x, 6-11 v, then the
+// real and imaginary parts of the radiation states in the stepper's order.
+Eigen::MatrixXd linear_system(const BodyModel& body, const LinearisedForces& forces, bool with_radiation) {
+  const Matrix6d inverse_mass = (body.mass + body.added_mass_infinite).inverse();
+  const RadiationLayout layout(body.radiation);
+  const Eigen::Index states = with_radiation ? layout.states : 0;
+  const Eigen::Index n = 12 + 2 * states;
+  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n, n);
+  system.block(0, 6, 6, 6).setIdentity();
+  system.block(6, 0, 6, 6) = -inverse_mass * (body.restoring + forces.stiffness);
+  system.block(6, 6, 6, 6) = -inverse_mass * forces.damping;
+  if (!with_radiation) return system;
+  for (const auto& term : layout.terms)
+    for (int j = 0; j < term.size; ++j) {
+      const Eigen::Index p = 12 + 2 * (term.begin + j), q = p + 1;  // z = p + i q
+      system(p, p) = term.a, system(p, q) = -term.b, system(q, p) = term.b, system(q, q) = term.a;
+      system(p, 6 + term.modes[static_cast<std::size_t>(j)]) = 1.0;
+      // mu_i += R_ij Re(c z_j) = R_ij (c_re p - c_im q), entering xddot through -(M + A_inf)^-1.
+      for (int i = 0; i < term.size; ++i) {
+        const double r = layout.weights[static_cast<std::size_t>(term.weights + i + j * term.size)];
+        const auto column = inverse_mass.col(term.modes[static_cast<std::size_t>(i)]);
+        system.block(6, p, 6, 1) -= column * (r * term.c_re);
+        system.block(6, q, 6, 1) += column * (r * term.c_im);
+      }
+    }
+  return system;
+}
+
+const std::array<const char*, 6> kModeNames{"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::string complex_text(std::complex<double> z) {
+  std::ostringstream text;
+  text << z.real() << (z.imag() < 0 ? " - " : " + ") << std::abs(z.imag()) << "i";
+  return text.str();
+}
+
+// Why the system may be unstable: the restoring, the damping, or the radiation model.
+std::string likely_reason(const BodyModel& body, const LinearisedForces& forces, double threshold) {
+  const Eigen::VectorXcd bare = system_eigenvalues(linear_system(body, forces, false));
+  const bool bare_unstable = (bare.real().array() > threshold).any();
+  std::ostringstream reason;
+  if (bare_unstable) {
+    const Matrix6d stiffness = body.restoring + forces.stiffness;
+    const Eigen::VectorXd c = Eigen::SelfAdjointEigenSolver<Matrix6d>(0.5 * (stiffness + stiffness.transpose())).eigenvalues();
+    const Eigen::VectorXd d = Eigen::SelfAdjointEigenSolver<Matrix6d>(0.5 * (forces.damping + forces.damping.transpose())).eigenvalues();
+    reason << "it is unstable without the radiation memory too: ";
+    if (c.minCoeff() < 0.0)
+      reason << "negative restoring (smallest eigenvalue of C + springs " << c.minCoeff()
+             << "): a centre of gravity above the metacentre, a wrong restoring_vcg or a wrong .hst";
+    else if (d.minCoeff() < 0.0)
+      reason << "negative damping (smallest eigenvalue of the linear damping " << d.minCoeff() << ")";
+    else
+      reason << "the restoring matrix is not symmetric (C - C' does work): check the .hst and the centre of gravity";
+  } else {
+    reason << "the radiation model is not passive (B_fit(w) has a negative eigenvalue; the system without it is stable)";
+  }
+  return reason.str();
+}
+
 }  // namespace
+
+std::string UnstableMode::describe() const {
+  std::ostringstream text;
+  text << "the linearised system is unstable at rest: eigenvalue " << complex_text(eigenvalue) << " 1/s grows by e every "
+       << 1.0 / eigenvalue.real() << " s, in " << modes << "; likely reason: " << reason;
+  return text.str();
+}
+
+LinearisedForces linearise(const ExternalForces& external, const Vector6d& x, const Vector6d& v) {
+  LinearisedForces forces;
+  for (int j = 0; j < 6; ++j) {
+    const double hx = 1e-6 * std::max(1.0, std::abs(x[j]));
+    const double hv = 1e-6 * std::max(1.0, std::abs(v[j]));
+    Vector6d xp = x, xm = x, vp = v, vm = v;
+    xp[j] += hx, xm[j] -= hx, vp[j] += hv, vm[j] -= hv;
+    forces.stiffness.col(j) = -(external.evaluate(xp, v, nullptr) - external.evaluate(xm, v, nullptr)) / (2.0 * hx);
+    forces.damping.col(j) = -(external.evaluate(x, vp, nullptr) - external.evaluate(x, vm, nullptr)) / (2.0 * hv);
+  }
+  return forces;
+}
+
+double body_length(const BodyModel& body, double rho, double g) {
+  const double waterplane = body.restoring(2, 2) > 0.0 ? std::sqrt(body.restoring(2, 2) / (rho * g)) : 0.0;
+  return std::max(waterplane, std::cbrt(std::max(body.mass(0, 0), 0.0) / rho));
+}
 
 void StepperOptions::validate() const {
   require(duration > 0.0, "duration", duration, "must be > 0 s");
@@ -151,6 +260,8 @@ void StepperOptions::validate() const {
   require(stability_margin >= 1.0, "stability_margin", stability_margin, "must be >= 1");
   require(accuracy_limit > 0.0, "accuracy_limit", accuracy_limit, "must be > 0");
   require(initial_position.allFinite() && initial_velocity.allFinite(), "initial_position", 0.0, "must be finite");
+  require(max_translation >= 0.0, "max_translation", max_translation, "must be >= 0 m (0 = automatic)");
+  require(max_rotation > 0.0, "max_rotation", max_rotation, "must be > 0 rad");
 }
 
 double linear_energy(const BodyModel& body, const ExternalForces& external, const Vector6d& x, const Vector6d& v) {
@@ -159,62 +270,61 @@ double linear_energy(const BodyModel& body, const ExternalForces& external, cons
 
 StabilityCheck check_step(const BodyModel& body, const ExternalForces& external, const StepperOptions& options) {
   options.validate();
-  // Jacobians of the external force at the initial state (central differences).
-  Matrix6d stiffness = body.restoring, damping = Matrix6d::Zero();
-  for (int j = 0; j < 6; ++j) {
-    const double hx = 1e-6 * std::max(1.0, std::abs(options.initial_position[j]));
-    const double hv = 1e-6 * std::max(1.0, std::abs(options.initial_velocity[j]));
-    Vector6d xp = options.initial_position, xm = xp, vp = options.initial_velocity, vm = vp;
-    xp[j] += hx, xm[j] -= hx, vp[j] += hv, vm[j] -= hv;
-    stiffness.col(j) -= (external.evaluate(xp, options.initial_velocity, nullptr) -
-                         external.evaluate(xm, options.initial_velocity, nullptr)) / (2.0 * hx);
-    damping.col(j) = -(external.evaluate(options.initial_position, vp, nullptr) -
-                       external.evaluate(options.initial_position, vm, nullptr)) / (2.0 * hv);
-  }
-  const Matrix6d inverse_mass = (body.mass + body.added_mass_infinite).inverse();
-  const auto terms = static_cast<Eigen::Index>(body.radiation.size());
-  const Eigen::Index n = 12 + 2 * terms;
-  Eigen::MatrixXd system = Eigen::MatrixXd::Zero(n, n);
-  system.block(0, 6, 6, 6).setIdentity();
-  system.block(6, 0, 6, 6) = -inverse_mass * stiffness;
-  system.block(6, 6, 6, 6) = -inverse_mass * damping;
-  for (Eigen::Index r = 0; r < terms; ++r) {
-    const auto index = static_cast<std::size_t>(r);
-    const std::complex<double> pole = body.radiation.pole[index], residue = body.radiation.residue[index];
-    const Eigen::Index p = 12 + 2 * r, q = p + 1;  // z = p + i q
-    system(p, p) = pole.real(), system(p, q) = -pole.imag(), system(q, p) = pole.imag(), system(q, q) = pole.real();
-    system(p, 6 + body.radiation.input[index]) = 1.0;
-    // memory_i += Re(c z) = c_re p - c_im q, entering xddot through -(M + A_inf)^-1.
-    system.block(6, p, 6, 1) -= inverse_mass.col(body.radiation.output[index]) * residue.real();
-    system.block(6, q, 6, 1) += inverse_mass.col(body.radiation.output[index]) * residue.imag();
-  }
-  const Eigen::VectorXcd eigenvalues = system_eigenvalues(system);
+  const LinearisedForces forces = linearise(external, options.initial_position, options.initial_velocity);
+  const Eigen::VectorXcd eigenvalues = system_eigenvalues(linear_system(body, forces, true));
+  const Eigen::Index n = eigenvalues.size();
   StabilityCheck check;
   check.largest_stable_step = std::numeric_limits<double>::infinity();
+  // Growth over the run below kUnstableGrowth is no instability (round-off splits the double zero
+  // eigenvalue of a mode without restoring by ~1e-8 1/s).
+  const double threshold = kUnstableGrowth / options.duration;
   std::complex<double> limiting = 0.0, fastest_oscillation = 0.0;
+  std::vector<Eigen::Index> unstable;
   for (Eigen::Index k = 0; k < n; ++k) {
     const std::complex<double> lambda = eigenvalues[k];
     const double rate = std::abs(lambda);
     check.fastest_rate = std::max(check.fastest_rate, rate);
     if (rate == 0.0) continue;
-    if (lambda.real() > 1e-9 * std::max(1.0, rate)) {
-      std::ostringstream w;
-      w << "the linearised system is unstable at rest: eigenvalue " << lambda.real() << (lambda.imag() < 0 ? " - " : " + ")
-        << std::abs(lambda.imag()) << "i 1/s grows by e every " << 1.0 / lambda.real()
-        << " s (negative restoring? check the restoring matrix, the centre of gravity and the springs)";
-      check.warnings.push_back(w.str());
+    if (lambda.real() > std::max(threshold, 1e-9 * rate)) {
+      if (lambda.imag() >= 0.0) unstable.push_back(k);  // one of a complex pair
       continue;
     }
+    // A growth below the threshold (round-off about a zero eigenvalue) bounds no step: RK4 amplifies
+    // any Re > 0 a little, by (1 + lambda dt) per step, as the exact solution does.
+    if (lambda.real() > 0.0 && std::abs(lambda.imag()) <= 1e-9 * rate) continue;
     if (std::abs(lambda.imag()) > std::abs(fastest_oscillation.imag())) fastest_oscillation = lambda;
     const double step = largest_stable_scale(lambda * options.stability_margin);
     if (step < check.largest_stable_step) check.largest_stable_step = step, limiting = lambda;
   }
+  if (!unstable.empty()) {
+    Eigen::MatrixXcd vectors;
+    const Eigen::VectorXcd values = system_eigenvalues(linear_system(body, forces, true), &vectors);
+    const std::string reason = likely_reason(body, forces, threshold);
+    // Rotations weighted by the radius of gyration, so that they compare with translations.
+    const Matrix6d& m = body.mass;
+    const double length = m(0, 0) > 0.0 ? std::sqrt(std::max((m(3, 3) + m(4, 4) + m(5, 5)) / (3.0 * m(0, 0)), 0.0)) : 1.0;
+    for (Eigen::Index k : unstable) {
+      // The same eigenvalue in the second decomposition (the order may differ).
+      Eigen::Index best = 0;
+      for (Eigen::Index m = 1; m < n; ++m)
+        if (std::abs(values[m] - eigenvalues[k]) < std::abs(values[best] - eigenvalues[k])) best = m;
+      UnstableMode mode;
+      mode.eigenvalue = eigenvalues[k];
+      for (int i = 0; i < 6; ++i) mode.participation[i] = std::abs(vectors(i, best)) * (i >= 3 ? length : 1.0);
+      mode.participation /= std::max(mode.participation.sum(), std::numeric_limits<double>::min());
+      std::ostringstream modes;
+      for (int i = 0; i < 6; ++i)
+        if (mode.participation[i] >= 0.05) modes << (modes.tellp() > 0 ? ", " : "") << kModeNames[static_cast<std::size_t>(i)] << ' ' << std::llround(100.0 * mode.participation[i]) << " %";
+      mode.modes = modes.str();
+      mode.reason = reason;
+      check.unstable.push_back(mode);
+    }
+  }
   if (options.time_step > check.largest_stable_step) {
     std::ostringstream m;
     m << "value " << options.time_step << " s is too large for the RK4 integrator: the linearised system has the eigenvalue "
-      << limiting.real() << (limiting.imag() < 0 ? " - " : " + ") << std::abs(limiting.imag()) << "i 1/s (|lambda| = "
-      << std::abs(limiting) << "), stable (with margin " << options.stability_margin << ") only for time_step <= "
-      << check.largest_stable_step << " s";
+      << complex_text(limiting) << " 1/s (|lambda| = " << std::abs(limiting) << "), stable (with margin " << options.stability_margin
+      << ") only for time_step <= " << check.largest_stable_step << " s";
     throw InputError("", 0, "simulation.time_step", m.str());
   }
   if (std::abs(fastest_oscillation) * options.time_step > options.accuracy_limit) {
@@ -228,11 +338,20 @@ StabilityCheck check_step(const BodyModel& body, const ExternalForces& external,
 }
 
 SimulationResult simulate(const BodyModel& body, const ExternalForces& external, const ForceSeries* excitation,
-                          const StepperOptions& options) {
+                          const StepperOptions& options, double length) {
   external.validate();
   SimulationResult result;
   result.stability = check_step(body, external, options);
   result.warnings = result.stability.warnings;
+  if (!result.stability.unstable.empty() && !options.allow_unstable) {
+    std::string message;
+    for (const UnstableMode& mode : result.stability.unstable) message += (message.empty() ? "" : "; and ") + mode.describe();
+    throw NumericalError(message + ". Nothing was integrated; set simulation.allow_unstable = true to run anyway");
+  }
+  for (const UnstableMode& mode : result.stability.unstable)
+    result.warnings.push_back(mode.describe() + " (simulation.allow_unstable = true: integrated anyway)");
+  const double translation_limit =
+      options.max_translation > 0.0 ? options.max_translation : (length > 0.0 ? kTranslationLimitLengths * length : std::numeric_limits<double>::infinity());
   const auto steps = static_cast<std::size_t>(std::llround(options.duration / options.time_step));
   const double dt = options.time_step;
   const double end = static_cast<double>(steps) * dt;
@@ -284,6 +403,15 @@ SimulationResult simulate(const BodyModel& body, const ExternalForces& external,
         << " s (a nonlinear force stiffened beyond the step's stability; reduce simulation.time_step)";
       throw NumericalError(m.str());
     }
+    for (int i = 0; i < 6; ++i)
+      if (std::abs(y.x[i]) > (i < 3 ? translation_limit : options.max_rotation)) {
+        std::ostringstream m;
+        m << kModeNames[static_cast<std::size_t>(i)] << " reached " << y.x[i] << (i < 3 ? " m" : " rad") << " at t = "
+          << static_cast<double>(step) * dt << " s, beyond any physical size (limit "
+          << (i < 3 ? translation_limit : options.max_rotation) << (i < 3 ? " m" : " rad")
+          << ", simulation.max_translation / max_rotation): the result is refused";
+        throw NumericalError(m.str());
+      }
     if (step % static_cast<std::size_t>(options.output_every) == 0) record(static_cast<double>(step) * dt);
   }
   result.steps = steps;

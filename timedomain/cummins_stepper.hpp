@@ -10,18 +10,17 @@
 //
 // Integrator: classical fixed-step Runge-Kutta of order 4 on the whole state (x, xdot, z). Before
 // any step the system linearised at the initial state (hydrostatics, springs, the mooring and
-// damping Jacobians, and the radiation states) is checked: every eigenvalue lambda must satisfy
+// damping Jacobians, and the radiation states) is checked: an eigenvalue that grows over the run
+// stops it (StepperOptions::allow_unstable), and every other eigenvalue lambda must satisfy
 // |R(margin lambda dt)| <= 1 with RK4's stability polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 // Fenders that are open at the start and quadratic damping at rest do not enter that check.
 //
 // Cost per step: four evaluations of the right-hand side. The radiation states are kept as real
-// arrays, each fitted kernel K_ij a contiguous run of terms with one velocity input and one force
-// output (a block-diagonal state matrix used as such, never as a dense one), so an evaluation is
-// O(states) with no indexing per term. bench/timedomain_bench.cpp compares this RK4 update with
-// an exact discretisation of the radiation states (bench/RESULTS.md, "timedomain: drift and
-// speed"): RK4 on the whole system was kept because it keeps one integrator of order 4 for the
-// coupled nonlinear system, and the steps (~2.6 us each for 275 states) cost less than the one-off
-// eigenvalue check (LAPACK dgeev on the 12 + 2 x states linearised system, ~130 ms there).
+// arrays, term after term (radiation_state_space.hpp: one state per band-pass term and mode of
+// its group, the group's weights R applied to the term's outputs), a block-diagonal state
+// matrix used as such, never as a dense one, so an evaluation is O(states x group size).
+// bench/timedomain_bench.cpp measures it (bench/RESULTS.md, "stepper: passive radiation model").
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -48,18 +47,50 @@ struct StepperOptions {
   Vector6d initial_velocity = Vector6d::Zero();  // m/s, rad/s
   double stability_margin = 1.25;  // the step must be stable for eigenvalues this much larger
   double accuracy_limit = 0.5;     // warn when |lambda| dt of an oscillatory mode exceeds this
+  // An eigenvalue of the linearised system with Re(lambda) duration > kUnstableGrowth (it grows by
+  // more than 1 % over the run) stops simulate() with a NumericalError naming it, its modes and a
+  // likely reason, unless allow_unstable (then it is a warning).
+  bool allow_unstable = false;
+  // Motions beyond any physical size stop the run (NumericalError at the first step past them):
+  // |x_1..3| > max_translation (m; 0 = kTranslationLimitLengths body lengths, the length being
+  // sqrt(C_33 / (rho g)) or (M_11 / rho)^(1/3), the larger) and |x_4..6| > max_rotation (rad).
+  double max_translation = 0.0;
+  double max_rotation = 3.141592653589793;
   void validate() const;           // throws InputError naming the field, its value and the rule
+};
+
+inline constexpr double kUnstableGrowth = 0.01;
+inline constexpr double kTranslationLimitLengths = 100.0;
+
+// The external forces linearised at a state (central differences): F ~ F0 - K dx - D dv.
+struct LinearisedForces {
+  Matrix6d stiffness = Matrix6d::Zero();
+  Matrix6d damping = Matrix6d::Zero();
+};
+LinearisedForces linearise(const ExternalForces& external, const Vector6d& x, const Vector6d& v);
+
+// An eigenvalue of the linearised system that grows over the run.
+struct UnstableMode {
+  std::complex<double> eigenvalue;  // 1/s
+  Vector6d participation = Vector6d::Zero();  // share of each mode in its eigenvector (sum 1; rotations x radius of gyration)
+  std::string modes;   // "surge 80 %, pitch 20 %"
+  std::string reason;  // the likely cause
+  std::string describe() const;  // one sentence with all of the above
 };
 
 struct StabilityCheck {
   double fastest_rate = 0.0;       // 1/s: largest |lambda| of the linearised system
   double largest_stable_step = 0.0;  // s: with the margin applied
+  std::vector<UnstableMode> unstable;
   std::vector<std::string> warnings;
 };
 
 // The check described above; throws InputError("simulation.time_step", ...) when the step is
-// unstable, naming the eigenvalue and the largest stable step.
+// unstable, naming the eigenvalue and the largest stable step. Unstable modes are data here.
 StabilityCheck check_step(const BodyModel& body, const ExternalForces& external, const StepperOptions& options);
+
+// The characteristic length of the body (m) used by max_translation = 0 (above); rho in kg/m^3.
+double body_length(const BodyModel& body, double rho, double g);
 
 struct SimulationResult {
   std::vector<double> time;            // s
@@ -73,9 +104,12 @@ struct SimulationResult {
 };
 
 // Integrates from t = 0 to options.duration. `excitation` may be null (free motion); when given
-// it must cover [0, duration] (InputError otherwise, before any step).
+// it must cover [0, duration] (InputError otherwise, before any step). Throws NumericalError
+// before any step when the linearised system is unstable (unless options.allow_unstable), and at
+// the first step whose motion exceeds the physical limits; `length` (m) is the body length those
+// limits use when max_translation = 0 (0: no translation limit).
 SimulationResult simulate(const BodyModel& body, const ExternalForces& external, const ForceSeries* excitation,
-                          const StepperOptions& options);
+                          const StepperOptions& options, double length = 0.0);
 
 // Total mechanical energy of the linear part: 1/2 v'(M + A_inf)v + 1/2 x'(C + springs)x (J).
 double linear_energy(const BodyModel& body, const ExternalForces& external, const Vector6d& x, const Vector6d& v);

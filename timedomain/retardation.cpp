@@ -233,6 +233,8 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
     longest_tail = std::max(longest_tail, std::pow(options.tail_cutoff, -1.0 / tail_exponents[p]));
   }
   longest_tail = std::min(longest_tail, 50.0);
+  result.table_added_mass = added_mass;
+  result.table_damping = damping;
   result.table_omega_min = table.omega.front();
   result.table_omega_max = w_top;
   std::vector<double>& grid = result.omega;

@@ -63,6 +63,9 @@ struct RetardationFunctions {
   std::vector<double> omega;       // rad/s: 0, the table's frequencies, the tail
   double table_omega_min = 0.0;    // rad/s: the table's first and last frequencies
   double table_omega_max = 0.0;
+  // The table's A(w) and B(w), 6x6, at its own frequencies (spikes removed when asked).
+  std::vector<Eigen::MatrixXd> table_added_mass;
+  std::vector<Eigen::MatrixXd> table_damping;
   Eigen::MatrixXd damping;         // omega.size() x pairs.size(): B_ij on that grid
   std::vector<double> tail_exponent;  // per pair: n of the power-law tail
   double memory_duration = 0.0;    // s: K is taken as zero after this

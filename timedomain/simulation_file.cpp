@@ -187,27 +187,31 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
   read_body(r, root, sim);
 
   if (const toml::table* t = r.table(root, "", "radiation")) {
-    r.only_keys(*t, "radiation", {"memory_duration", "memory_tolerance", "remove_spikes", "infinite_added_mass", "max_order",
-                                  "target_error"});
+    r.only_keys(*t, "radiation", {"memory_duration", "memory_tolerance", "remove_spikes", "infinite_added_mass",
+                                  "terms_per_decade", "term_damping"});
     RetardationOptions& memory = sim.radiation;
     memory.memory_duration = r.number(*t, "radiation", "memory_duration").value_or(memory.memory_duration);
     memory.memory_tolerance = r.number(*t, "radiation", "memory_tolerance").value_or(memory.memory_tolerance);
     memory.remove_spikes = r.boolean(*t, "radiation", "remove_spikes").value_or(memory.remove_spikes);
     memory.infinite_added_mass =
         r.choice(*t, "radiation", "infinite_added_mass", &infinite_added_mass_from_string).value_or(memory.infinite_added_mass);
-    sim.fit.max_order = static_cast<int>(r.integer(*t, "radiation", "max_order").value_or(sim.fit.max_order));
-    sim.fit.target_error = r.number(*t, "radiation", "target_error").value_or(sim.fit.target_error);
+    sim.fit.terms_per_decade = static_cast<int>(r.integer(*t, "radiation", "terms_per_decade").value_or(sim.fit.terms_per_decade));
+    sim.fit.term_damping = r.number(*t, "radiation", "term_damping").value_or(sim.fit.term_damping);
     r.checked(*t, "", [&] { memory.validate(), sim.fit.validate(); });
   }
 
   const toml::table& run = r.required_table(root, "", "simulation", "duration, time_step");
-  r.only_keys(run, "simulation", {"duration", "time_step", "output_every", "initial_position", "initial_velocity", "kinematics"});
+  r.only_keys(run, "simulation", {"duration", "time_step", "output_every", "initial_position", "initial_velocity", "kinematics",
+                                    "allow_unstable", "max_translation", "max_rotation"});
   StepperOptions& stepper = sim.stepper;
   stepper.duration = r.number(run, "simulation", "duration").value_or(stepper.duration);
   stepper.time_step = r.number(run, "simulation", "time_step").value_or(stepper.time_step);
   stepper.output_every = static_cast<int>(r.integer(run, "simulation", "output_every").value_or(stepper.output_every));
   stepper.initial_position = r.vector<6>(run, "simulation", "initial_position").value_or(stepper.initial_position);
   stepper.initial_velocity = r.vector<6>(run, "simulation", "initial_velocity").value_or(stepper.initial_velocity);
+  stepper.allow_unstable = r.boolean(run, "simulation", "allow_unstable").value_or(stepper.allow_unstable);
+  stepper.max_translation = r.number(run, "simulation", "max_translation").value_or(stepper.max_translation);
+  stepper.max_rotation = r.number(run, "simulation", "max_rotation").value_or(stepper.max_rotation);
   sim.external.kinematics = r.choice(run, "simulation", "kinematics", &kinematics_from_string).value_or(sim.external.kinematics);
   r.checked(run, "", [&] { stepper.validate(); });
 

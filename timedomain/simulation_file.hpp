@@ -9,9 +9,11 @@
 //                 WAMIT's XPRDCT), or mass_matrix [[6x6]]; restoring_vcg: the VCG the table's .hst
 //                 was computed with, the difference adds -m g (z_g - VCG) to C44 and C55
 //   [radiation]   memory_duration, memory_tolerance, remove_spikes, infinite_added_mass
-//                 ("table" | "ogilvie"), max_order, target_error
+//                 ("table" | "ogilvie"), terms_per_decade, term_damping (the passive fit,
+//                 timedomain/radiation_state_space.hpp)
 //   [simulation]  duration, time_step, output_every, initial_position [6], initial_velocity [6],
-//                 kinematics ("small_angle" | "exact")
+//                 kinematics ("small_angle" | "exact"), allow_unstable (run a linearised system
+//                 that grows), max_translation (m), max_rotation (rad) (timedomain/cummins_stepper.hpp)
 //   [waves]       type = "none" | "regular" | "components" | "spectrum" | "record" | "force", ramp (s)
 //                 regular: amplitude, period or omega, heading, phase_deg
 //                 components: [[waves.component]] with the keys of a regular wave

@@ -136,7 +136,6 @@ SimulationRun run_simulation(const SimulationFile& sim) {
   run.memory = compute_retardation(table, sim.radiation, source);
   append(run.warnings, run.memory.warnings);
   run.body.mass = sim.mass;
-  run.body.added_mass_infinite = run.memory.added_mass_infinite;
   run.body.restoring = table.restoring->topLeftCorner(6, 6);
   if (sim.restoring_vcg) {
     // Gravity's share of roll and pitch restoring, -m g z_g (WAMIT manual v7.4, eq. 3.2): the
@@ -145,7 +144,11 @@ SimulationRun run_simulation(const SimulationFile& sim) {
     run.body.restoring(3, 3) += correction;
     run.body.restoring(4, 4) += correction;
   }
-  run.body.radiation = fit_radiation_state_space(run.memory, sim.fit);
+  // The fit is weighted at this body's natural frequencies (springs and moorings included).
+  const LinearisedForces at_rest = linearise(sim.external, sim.stepper.initial_position, sim.stepper.initial_velocity);
+  const FitBody fit_body{run.body.mass, run.body.restoring + at_rest.stiffness, at_rest.damping, table.excitation};
+  run.body.radiation = fit_radiation_state_space(run.memory, sim.fit, fit_body);
+  run.body.added_mass_infinite = run.body.radiation.added_mass_infinite;
   append(run.warnings, run.body.radiation.warnings);
 
   std::vector<std::string> wave_warnings;
@@ -160,7 +163,8 @@ SimulationRun run_simulation(const SimulationFile& sim) {
   if (!sim.external_force_file.empty()) excitation = with_external_force(sim, has_waves ? &excitation : nullptr);
   const bool forced = has_waves || !sim.external_force_file.empty();
   try {
-    run.result = simulate(run.body, sim.external, forced ? &excitation : nullptr, sim.stepper);
+    run.result = simulate(run.body, sim.external, forced ? &excitation : nullptr, sim.stepper,
+                          body_length(run.body, sim.scaling.rho, sim.scaling.g));
   } catch (const InputError& error) {
     if (!error.file().empty()) throw;
     throw InputError(sim.path.string(), 0, error.field(), error.message());

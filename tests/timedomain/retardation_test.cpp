@@ -2,6 +2,9 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <limits>
+
+#include <Eigen/Eigenvalues>
 
 #include <gtest/gtest.h>
 
@@ -152,24 +155,56 @@ TEST(Retardation, RejectsATableWithoutDamping) {
   EXPECT_THROW(compute_retardation(table, RetardationOptions{}), InputError);
 }
 
-TEST(RadiationStateSpace, FitsOneDampedOscillationWithOneComplexPole) {
+// The smallest eigenvalue of the fitted B(w) = Re H(iw), over a grid much wider and denser than
+// the table's (computed here from the model's transfer function, not from its own report).
+double smallest_damping_eigenvalue(const RadiationStateSpace& model, double from, double to) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 5000; ++k) {
+    const double w = from * std::pow(to / from, k / 5000.0);
+    const Eigen::MatrixXd b = model.transfer(w).real();
+    smallest = std::min(smallest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (b + b.transpose())).eigenvalues()[0]);
+  }
+  return smallest;
+}
+
+TEST(RadiationStateSpace, PassiveFitRecoversARationalKernel) {
   RetardationOptions options;
   options.memory_duration = 20.0;
   options.tail_cutoff = 1e-4;
   const RadiationStateSpace model = fit_radiation_state_space(compute_retardation(rational_heave_table(), options), {});
   ASSERT_EQ(model.fits.size(), 1u);
-  EXPECT_LT(model.worst_time_error, 1e-2);
-  EXPECT_LT(model.worst_damping_error, 1e-2);
-  // The transfer function of the model is the analytic one: B and w (A - A_inf) within 1% of max B.
+  // B and w (A - A_inf) of the model against the analytic ones (max B = 0.55), across the table.
   constexpr double kTolerance = 0.01 * 0.55;
-  for (double w = 0.25; w < 10.0; w += 0.25) {
+  for (double w = 0.25; w < 20.0; w += 0.25) {
     const std::complex<double> fitted = model.transfer(w)(2, 2), exact = analytic_transfer(w);
     EXPECT_NEAR(fitted.real(), exact.real(), kTolerance) << "w = " << w;
-    EXPECT_NEAR(fitted.imag(), exact.imag(), kTolerance) << "w = " << w;
+    EXPECT_NEAR(fitted.imag() + w * (model.added_mass_infinite(2, 2) - kInfiniteAddedMass), exact.imag(), kTolerance) << "w = " << w;
   }
+  EXPECT_NEAR(model.added_mass_infinite(2, 2), kInfiniteAddedMass, 0.01 * kInfiniteAddedMass);
+  EXPECT_GE(smallest_damping_eigenvalue(model, 1e-4, 1e4), -1e-12);
 }
 
-TEST(RadiationStateSpace, FitsTheCylinderTableInFiniteDepthWithinOnePercentOfTheDamping) {
+TEST(RadiationStateSpace, StaysPassiveWhereTheTableIsNot) {
+  // The rational table with B_33 pushed below zero between 6 and 9 rad/s (an irregular frequency
+  // of a table without lid) and a sway-heave coupling larger than its diagonals allow at 1 rad/s.
+  rao::HydroDatabase table = rational_heave_table();
+  for (std::size_t k = 0; k < table.omega.size(); ++k) {
+    const double w = table.omega[k];
+    table.damping[k](2, 2) -= 0.1 * std::exp(-std::pow((w - 7.5) / 0.5, 2));
+    table.damping[k](1, 1) = 0.5 * table.damping[k](2, 2);
+    table.damping[k](1, 2) = table.damping[k](2, 1) = 0.9 * table.damping[k](2, 2) * std::exp(-std::pow(w - 1.0, 2));
+  }
+  RetardationOptions options;
+  options.memory_duration = 20.0;
+  const RadiationStateSpace model = fit_radiation_state_space(compute_retardation(table, options), {});
+  EXPECT_GE(smallest_damping_eigenvalue(model, 1e-4, 1e4), -1e-9 * 0.55);
+  EXPECT_LT(model.table_passivity_margin, -0.05);
+  bool warned = false;
+  for (const auto& w : model.warnings) warned = warned || w.find("not positive semi-definite") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(RadiationStateSpace, FitsTheCylinderTableInFiniteDepthPassively) {
   const rao::HydroDatabase table =
       rao::read_wamit_tables(kData / "wamit/03_cylinder_R0.35_T0.63_h3/cyl", {1000.0, 9.81, 1.0});
   const RetardationFunctions memory = compute_retardation(table, {});
@@ -177,7 +212,18 @@ TEST(RadiationStateSpace, FitsTheCylinderTableInFiniteDepthWithinOnePercentOfThe
   for (int i : {0, 2, 4}) EXPECT_LT(memory.kramers_kronig_error[i], 0.05) << "mode " << i + 1;
   const RadiationStateSpace model = fit_radiation_state_space(memory, {});
   EXPECT_EQ(model.fits.size(), 9u);  // 11 22 33 44 55 and the surge-pitch, sway-roll couplings
-  EXPECT_LT(model.worst_damping_error, 0.01) << model.brief_report();
+  EXPECT_EQ(model.groups.size(), 3u);  // surge-pitch, sway-roll, heave
+  EXPECT_GE(smallest_damping_eigenvalue(model, 1e-3, 1e4), -1e-12 * table.damping[50].cwiseAbs().maxCoeff());
+  // Heave, the mode a wave excites most: B and A within 3 % of their largest values (unweighted fit: the band-pass tails above 5 rad/s).
+  double b_peak = 0.0, a_peak = 0.0;
+  for (std::size_t k = 0; k < table.omega.size(); ++k)
+    b_peak = std::max(b_peak, std::abs(table.damping[k](2, 2))), a_peak = std::max(a_peak, std::abs(table.added_mass[k](2, 2)));
+  for (std::size_t k = 0; k < table.omega.size(); k += 5) {
+    const double w = table.omega[k];
+    const std::complex<double> h = model.transfer(w)(2, 2);
+    EXPECT_NEAR(h.real(), table.damping[k](2, 2), 0.03 * b_peak) << "w = " << w;
+    EXPECT_NEAR(model.added_mass_infinite(2, 2) + h.imag() / w, table.added_mass[k](2, 2), 0.03 * a_peak) << "w = " << w;
+  }
 }
 
 }  // namespace
