@@ -37,34 +37,40 @@ void advance(const State& y, double h, const State& d, State& out) {
   out.q = y.q + h * d.q;
 }
 
-// The radiation model laid out for the inner loop: real arrays (structure of arrays), one state
-// per term and input mode, the terms one after the other. A term's states share its pole and
-// gain; its outputs are the weights R times y_j = Re(c z_j) (radiation_state_space.hpp).
+// The radiation model laid out for the inner loop: real arrays, one state per direction u of a
+// term's weights R = sum lambda u u^T (radiation_state_space.hpp), the terms one after the other.
+// A state's input is u . xdot over its group's modes and its output lambda u Re(c z).
 struct RadiationLayout {
   struct Term {
     Eigen::Index begin = 0;     // first state
     int size = 0;               // modes of its group
+    int rank = 0;               // states
     double a = 0, b = 0;        // p = a + ib
     double c_re = 0, c_im = 0;  // c
     std::array<int, 6> modes{};
-    Eigen::Index weights = 0;   // first of size x size weights (column-major) in `weights`
+    std::size_t directions = 0;  // first of size x rank values (column-major) in `directions`
+    std::size_t strengths = 0;   // first of rank values in `strengths`
   };
   std::vector<Term> terms;
-  std::vector<double> weights;
+  std::vector<double> directions, strengths;
   Eigen::Index states = 0;
 
   explicit RadiationLayout(const RadiationStateSpace& model) {
     for (const RadiationTerm& t : model.terms) {
+      const RadiationTerm::Factor f = t.factor();
       Term term;
-      term.begin = states, term.size = static_cast<int>(t.modes.size());
+      term.begin = states, term.size = static_cast<int>(t.modes.size()), term.rank = static_cast<int>(f.strengths.size());
       term.a = t.pole.real(), term.b = t.pole.imag(), term.c_re = t.gain.real(), term.c_im = t.gain.imag();
       std::copy(t.modes.begin(), t.modes.end(), term.modes.begin());
-      term.weights = static_cast<Eigen::Index>(weights.size());
-      weights.insert(weights.end(), t.weights.data(), t.weights.data() + t.weights.size());
-      states += term.size;
+      term.directions = directions.size(), term.strengths = strengths.size();
+      directions.insert(directions.end(), f.directions.data(), f.directions.data() + f.directions.size());
+      strengths.insert(strengths.end(), f.strengths.data(), f.strengths.data() + f.strengths.size());
+      states += term.rank;
       terms.push_back(term);
     }
   }
+  double direction(const Term& t, int mode, int state) const { return directions[t.directions + static_cast<std::size_t>(mode + state * t.size)]; }
+  double strength(const Term& t, int state) const { return strengths[t.strengths + static_cast<std::size_t>(state)]; }
 };
 
 class Dynamics {
@@ -76,24 +82,22 @@ class Dynamics {
         external_(external),
         excitation_(excitation) {}
 
-  // dz_rj/dt = p_r z_rj + xdot_j and mu_i += sum_j R_r,ij Re(c_r z_rj), in real arithmetic.
+  // dz/dt = p z + u . xdot and mu += lambda u Re(c z), in real arithmetic, per state.
   void derivative(double t, const State& y, State& d) const {
     Vector6d memory = Vector6d::Zero();
     const double *p = y.p.data(), *q = y.q.data();
     double *dp = d.p.data(), *dq = d.q.data();
-    std::array<double, 6> out{};
     for (const auto& term : radiation_.terms) {
-      const double* r = radiation_.weights.data() + term.weights;
-      for (int j = 0; j < term.size; ++j) {
-        const Eigen::Index s = term.begin + j;
-        out[static_cast<std::size_t>(j)] = term.c_re * p[s] - term.c_im * q[s];
-        dp[s] = term.a * p[s] - term.b * q[s] + y.v[term.modes[static_cast<std::size_t>(j)]];
+      const double* u = radiation_.directions.data() + term.directions;
+      const double* lambda = radiation_.strengths.data() + term.strengths;
+      for (int c = 0; c < term.rank; ++c, u += term.size) {
+        const Eigen::Index s = term.begin + c;
+        double input = 0.0;
+        for (int a = 0; a < term.size; ++a) input += u[a] * y.v[term.modes[static_cast<std::size_t>(a)]];
+        const double out = lambda[c] * (term.c_re * p[s] - term.c_im * q[s]);
+        dp[s] = term.a * p[s] - term.b * q[s] + input;
         dq[s] = term.b * p[s] + term.a * q[s];
-      }
-      for (int i = 0; i < term.size; ++i) {
-        double sum = 0.0;
-        for (int j = 0; j < term.size; ++j) sum += r[i + j * term.size] * out[static_cast<std::size_t>(j)];
-        memory[term.modes[static_cast<std::size_t>(i)]] += sum;
+        for (int a = 0; a < term.size; ++a) memory[term.modes[static_cast<std::size_t>(a)]] += u[a] * out;
       }
     }
     Vector6d force = external_.evaluate(y.x, y.v, nullptr) - restoring_ * y.x - memory;
@@ -180,16 +184,17 @@ Eigen::MatrixXd linear_system(const BodyModel& body, const LinearisedForces& for
   system.block(6, 6, 6, 6) = -inverse_mass * forces.damping;
   if (!with_radiation) return system;
   for (const auto& term : layout.terms)
-    for (int j = 0; j < term.size; ++j) {
-      const Eigen::Index p = 12 + 2 * (term.begin + j), q = p + 1;  // z = p + i q
+    for (int c = 0; c < term.rank; ++c) {
+      const Eigen::Index p = 12 + 2 * (term.begin + c), q = p + 1;  // z = p + i q
       system(p, p) = term.a, system(p, q) = -term.b, system(q, p) = term.b, system(q, q) = term.a;
-      system(p, 6 + term.modes[static_cast<std::size_t>(j)]) = 1.0;
-      // mu_i += R_ij Re(c z_j) = R_ij (c_re p - c_im q), entering xddot through -(M + A_inf)^-1.
+      const double lambda = layout.strength(term, c);
       for (int i = 0; i < term.size; ++i) {
-        const double r = layout.weights[static_cast<std::size_t>(term.weights + i + j * term.size)];
-        const auto column = inverse_mass.col(term.modes[static_cast<std::size_t>(i)]);
-        system.block(6, p, 6, 1) -= column * (r * term.c_re);
-        system.block(6, q, 6, 1) += column * (r * term.c_im);
+        const double u = layout.direction(term, i, c);
+        const int mode = term.modes[static_cast<std::size_t>(i)];
+        system(p, 6 + mode) = u;
+        // mu += lambda u Re(c z) = lambda u (c_re p - c_im q), entering xddot through -(M + A_inf)^-1.
+        system.block(6, p, 6, 1) -= inverse_mass.col(mode) * (lambda * u * term.c_re);
+        system.block(6, q, 6, 1) += inverse_mass.col(mode) * (lambda * u * term.c_im);
       }
     }
   return system;

@@ -167,9 +167,23 @@ void StateSpaceOptions::validate() const {
   require(warn_added_mass_error > 0.0, "warn_added_mass_error", warn_added_mass_error, "must be > 0");
 }
 
+RadiationTerm::Factor RadiationTerm::factor() const {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (weights + weights.transpose()));
+  const double largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index c = 0; c < eigen.eigenvalues().size(); ++c)
+    if (std::abs(eigen.eigenvalues()[c]) > kRankTolerance * largest) kept.push_back(c);
+  Factor f{Eigen::MatrixXd(weights.rows(), static_cast<Eigen::Index>(kept.size())), Eigen::VectorXd(static_cast<Eigen::Index>(kept.size()))};
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    f.directions.col(static_cast<Eigen::Index>(c)) = eigen.eigenvectors().col(kept[c]);
+    f.strengths[static_cast<Eigen::Index>(c)] = eigen.eigenvalues()[kept[c]];
+  }
+  return f;
+}
+
 std::size_t RadiationStateSpace::size() const {
   std::size_t states = 0;
-  for (const RadiationTerm& t : terms) states += t.modes.size();
+  for (const RadiationTerm& t : terms) states += static_cast<std::size_t>(t.factor().strengths.size());
   return states;
 }
 

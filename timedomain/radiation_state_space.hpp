@@ -39,8 +39,8 @@
 // is reported beside it): the table's A and B are only approximately Kramers-Kronig consistent,
 // and a free A_inf lets the model match both where the weights ask for it.
 //
-// Realisation: per term r and per mode j of its group one complex state,
-//   dz_rj/dt = p_r z_rj + xdot_j,   mu_i += sum_j R_r,ij Re(c_r z_rj),
+// Realisation: per term r and per eigenvector u of R_r (R_r = sum lambda u u^T) one complex state,
+//   dz/dt = p_r z + u . xdot,   mu += lambda u Re(c_r z),
 // with p_r = w_r (-zeta + i sqrt(1 - zeta^2)) and c_r = 4 zeta w_r p_r / (p_r - conj(p_r)), so that
 // (c_r / (s - p_r) + conj(c_r) / (s - conj(p_r))) / 2 = phi_r(s). Terms whose R_r is zero are dropped.
 #include <complex>
@@ -90,7 +90,17 @@ struct RadiationTerm {
   std::complex<double> gain;   // c (1/s)
   std::vector<int> modes;      // the group's modes (0..5)
   Eigen::MatrixXd weights;     // R (modes x modes), symmetric positive semi-definite, kg/s (...)
+
+  // R = sum_c strength_c u_c u_c^T over its eigenvalues with |strength| > kRankTolerance x the
+  // largest (the realisation's states: one per direction u_c, input u_c . xdot, output
+  // strength_c u_c Re(c z)); a passive fit's strengths are >= 0.
+  struct Factor {
+    Eigen::MatrixXd directions;  // modes x rank
+    Eigen::VectorXd strengths;   // rank
+  };
+  Factor factor() const;
 };
+inline constexpr double kRankTolerance = 1e-9;
 
 struct RadiationStateSpace {
   std::vector<RadiationTerm> terms;
@@ -106,7 +116,7 @@ struct RadiationStateSpace {
   double table_passivity_margin = 0.0;
   std::vector<std::string> warnings;
 
-  // Complex states (2 real each).
+  // Complex states (2 real each): the ranks of the terms' weights.
   std::size_t size() const;
   bool empty() const { return terms.empty(); }
   // H(iw) = B_fit(w) + i w (A_fit(w) - A_inf), 6x6.
