@@ -11,7 +11,7 @@ constexpr double kPi = std::numbers::pi;
 
 // (M + A_inf) and C of mode j: the inertia and stiffness the scales are built from.
 double inertia(const ShipModel& ship, int j) {
-  return ship.mass_matrix()(j, j) + ship.hydrodynamics->memory.added_mass_infinite(j, j);
+  return ship.mass_matrix()(j, j) + ship.hydrodynamics->radiation.added_mass_infinite(j, j);
 }
 double stiffness(const ShipModel& ship, int j) { return (ship.restoring() + ship.springs)(j, j); }
 
@@ -135,7 +135,7 @@ const std::vector<double> kPeriodRatios = {0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 1.05, 
 // Inertia factors f with T(f) / T = r, T ~ sqrt(f I + A) (I the rigid inertia about the origin, A the
 // added inertia A_inf of mode j), f = (r^2 (I + A) - A) / I, kept inside the factor's bounds.
 std::vector<double> inertia_factor_grid(const ShipModel& ship, int j) {
-  const double rigid = ship.mass_matrix()(j, j), added = ship.hydrodynamics->memory.added_mass_infinite(j, j);
+  const double rigid = ship.mass_matrix()(j, j), added = ship.hydrodynamics->radiation.added_mass_infinite(j, j);
   std::vector<double> f;
   for (double r : kPeriodRatios) {
     const double value = (r * r * (rigid + added) - added) / rigid;
