@@ -229,6 +229,10 @@ rao::WamitOutInfo wamit_out_info(const RunSpec& spec, const RunResult& result) {
   info.run_title = spec.title;
   info.body_panels = result.body_panels;
   info.lid_panels = result.lid_panels;
+  info.warnings = result.warnings;
+  for (const auto& f : result.failed) {
+    info.warnings.push_back("omega = " + std::to_string(f.omega) + " rad/s failed: " + f.reason);
+  }
   return info;
 }
 
@@ -254,6 +258,23 @@ bool states_mass(const RunSpec& spec) {
 // External stiffness in heave (a mooring or tendons) may hold a body whose mass is not rho V.
 bool held_in_heave(const RunSpec& spec) {
   return spec.external_stiffness.size() > 0 && spec.external_stiffness(2, 2) != 0.0;
+}
+
+// The body's size about the global origin for the plausibility guards: mirror images keep the
+// distance from the origin and the depth, so the stored part of a symmetric mesh is enough.
+rao::BodyScale body_scale(const meshes::Mesh& mesh, double resolved_omega, bool lid) {
+  rao::BodyScale scale;
+  scale.resolved_omega = resolved_omega;
+  scale.lid = lid;
+  for (const meshes::Panel& p : mesh.panels) {
+    if (p.kind != meshes::PanelKind::Body) continue;
+    for (int v : p.vertex) {
+      const Eigen::Vector3d& x = mesh.vertices[static_cast<std::size_t>(v)];
+      scale.radius = std::max(scale.radius, x.norm());
+      scale.draft = std::max(scale.draft, -x.z());
+    }
+  }
+  return scale;
 }
 
 }  // namespace
@@ -343,6 +364,9 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   result.failed = sweep.failed;
 
   result.database = to_database(spec, result.mesh, sweep, result.hydrostatics);
+  // About the global origin, as solved; throws for an impossible added mass, before any file.
+  result.plausibility = rao::check_plausibility(result.database, body_scale(result.mesh, resolved, result.lid_panels > 0));
+  for (const auto& w : result.plausibility) result.warnings.push_back(w.message);
   const bool global_frame = !frame || frame->is_global();
   if (!global_frame) rao::express_in_body_frame(result.database, *frame);
   if (result.database.frequency_count() > 0) {

@@ -4,7 +4,8 @@
 //   mesh (file or generator, transform) -> quality check (meshes/mesh_quality.hpp)
 //   -> hydrostatics (meshes/hydrostatics.hpp: C, V, COB, mass matrix)
 //   -> boundary surface and frequency sweep (panel/)
-//   -> rao::HydroDatabase (dimensional SI, DESIGN.md conventions) -> RAOs (rao/equations_of_motion)
+//   -> rao::HydroDatabase (dimensional SI, DESIGN.md conventions) -> plausibility guards
+//      (rao/plausibility.hpp) -> RAOs (rao/equations_of_motion)
 //   -> mean drift (panel/mean_drift.hpp) and field points (panel/field_points.hpp) on request
 //   -> files: WAMIT .out .1 .2 .3 .3fk .3sc .4 .8 .9 .hst .mmx, CSV tables (field points included),
 //      SVG plots, the mesh as .gdf.
@@ -25,6 +26,7 @@
 #include "rao/equations_of_motion.hpp"
 #include "rao/field_point_csv.hpp"
 #include "rao/hydro_database.hpp"
+#include "rao/plausibility.hpp"
 
 namespace hydrobem::app {
 
@@ -51,13 +53,16 @@ struct RunResult {
   rao::RaoSweepSummary raos;
   // Pressure and elevation at the run's [field_points], with the RAOs; empty without points.
   rao::FieldPointTable field_points;
-  std::vector<std::string> warnings;  // mesh quality and hydrostatics, with their numbers
+  // The plausibility guards that fired (rao/plausibility.hpp); their messages are in `warnings`.
+  std::vector<rao::PlausibilityWarning> plausibility;
+  std::vector<std::string> warnings;  // mesh quality, hydrostatics, plausibility, with numbers
   double solve_seconds = 0.0;         // wall time of the frequency sweep
 };
 
 // Builds, checks and solves the run. `progress` is called after each frequency (done, total).
 // Throws InputError for a bad mesh or options, and for a placed body that makes no sense
-// (meshes/placement_checks.hpp); a frequency that fails is recorded in `failed`.
+// (meshes/placement_checks.hpp), NumericalError for an added mass no body can have
+// (rao/plausibility.hpp); a frequency that fails is recorded in `failed`.
 RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {});
 
 // Writes the outputs `spec.formats` asks for into spec.output_folder (created when missing) and

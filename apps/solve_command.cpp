@@ -60,6 +60,18 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                             {"heading_deg", f.heading_deg ? nlohmann::json(*f.heading_deg) : nlohmann::json()},
                             {"reason", f.reason}});
   }
+  nlohmann::json plausibility = nlohmann::json::array();
+  for (const auto& w : r.plausibility) {
+    plausibility.push_back({{"check", w.check},
+                            {"mode", w.mode},
+                            {"frequencies", w.frequencies},
+                            {"omega", w.omega},
+                            {"heading_deg", w.heading_deg ? nlohmann::json(*w.heading_deg)
+                                                          : nlohmann::json()},
+                            {"value", w.value},
+                            {"limit", w.limit},
+                            {"message", w.message}});
+  }
   nlohmann::json file_list = nlohmann::json::array();
   for (const auto& f : files) file_list.push_back(f.string());
   nlohmann::json out{{"run", spec.source.string()},
@@ -83,6 +95,7 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                      {"wall_time_s", wall},
                      {"output_folder", spec.output_folder.string()},
                      {"files", file_list},
+                     {"plausibility", plausibility},
                      {"warnings", r.warnings}};
   return out;
 }

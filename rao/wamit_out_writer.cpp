@@ -126,7 +126,9 @@ class OutWriter {
          << " Low-order panel method  (ILOWHI=0)\n\n"
          << " Input from Geometric Data File:         " << info_.geometry_file << '\n'
          << ' ' << title_line(info_.geometry_title) << "\n\n"
-         << ' ' << title_line(info_.run_title) << "\n\n\n"
+         << ' ' << title_line(info_.run_title) << "\n";
+    for (const auto& w : info_.warnings) out_ << " hydrobem warning: " << title_line(w) << '\n';
+    out_ << "\n\n"
          << " POTEN run date and starting time:        " << date_ << "\n\n";
     char line[160];
     std::snprintf(line, sizeof line, " Gravity: %11.5f                Length scale: %14.5f\n",

@@ -41,6 +41,7 @@
 // The file is written atomically (core/atomic_file.hpp).
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -57,6 +58,9 @@ struct WamitOutInfo {
   // keyword the readers search for is replaced by a note saying so.
   std::string geometry_title;  // the GDF's title line, printed below it
   std::string run_title;       // a line naming the run (e.g. the run file's title)
+  // The run's warnings (mesh, hydrostatics, plausibility guards, failed frequencies), one
+  // " hydrobem warning: ..." line each below the run title, through the same keyword filter.
+  std::vector<std::string> warnings;
   // Panel counts of the full body (all symmetry images), printed when > 0; lid_panels > 0 also
   // reports IRR = 1 (irregular frequencies removed by a waterplane lid).
   std::size_t body_panels = 0;

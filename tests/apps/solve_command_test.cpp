@@ -96,6 +96,15 @@ TEST(SolveRun, PotRouteReproducesTheEquivalentTomlRun) {
   const auto summary = nlohmann::json::parse(pot.out);
   EXPECT_EQ(summary["solved"], 2);
   EXPECT_EQ(summary["body_panels"], 400);
+  // Hulme's hemisphere, as WAMIT meshes it, passes every plausibility guard
+  // (rao/plausibility.hpp); the run's other warnings are in the .out, one line each.
+  ASSERT_TRUE(summary["plausibility"].is_array());
+  EXPECT_TRUE(summary["plausibility"].empty()) << summary["plausibility"].dump();
+  const std::string out_file = read_text(folder / "pot/sphere_two_frequencies.out");
+  ASSERT_FALSE(summary["warnings"].empty());
+  for (const auto& w : summary["warnings"]) {
+    EXPECT_NE(out_file.find(" hydrobem warning: " + w.get<std::string>()), std::string::npos) << w;
+  }
 
   const rao::WamitScaling scaling{1025.0, 9.80665, 1.0};
   const rao::HydroDatabase a = rao::read_wamit_tables(folder / "pot/sphere_two_frequencies", scaling);
