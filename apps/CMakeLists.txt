@@ -2,7 +2,7 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
 # The run workflow's glue (run file, WAMIT input set, pipeline) shared by solve and convergence.
 file(GLOB run_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run_*.cpp)
-add_executable(hydrobem main.cpp output.cpp ${command_sources} ${run_sources})
+add_executable(hydrobem main.cpp output.cpp interruption.cpp ${command_sources} ${run_sources})
 target_include_directories(hydrobem PRIVATE ${PROJECT_SOURCE_DIR})
 foreach(lib core meshes green panel rao timedomain wake experiments)
   if(TARGET hydrobem_${lib})

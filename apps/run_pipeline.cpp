@@ -302,7 +302,8 @@ BuiltMesh build_mesh(const RunSpec& spec) {
   return built;
 }
 
-RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
+RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress,
+                   const Cancellation* cancel) {
   RunResult result;
   result.warnings = spec.notes;
   BuiltMesh built = build_mesh(spec);
@@ -358,10 +359,13 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress) {
   request.zero_frequency_limit = spec.frequency_limits;
   request.infinite_frequency_limit = spec.frequency_limits;
   const auto start = std::chrono::steady_clock::now();
-  const panel::SweepResult sweep = panel::solve_sweep(surface, request, options, progress);
+  const panel::SweepResult sweep = panel::solve_sweep(surface, request, options, progress, cancel);
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.failed = sweep.failed;
+  if (cancel && cancel->requested()) {
+    throw Cancelled(spec.omega.size(), spec.omega.size(), "frequencies");
+  }
 
   result.database = to_database(spec, result.mesh, sweep, result.hydrostatics);
   // About the global origin, as solved; throws for an impossible added mass, before any file.

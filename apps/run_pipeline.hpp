@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "apps/run_file.hpp"
+#include "core/cancellation.hpp"
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mesh.hpp"
 #include "panel/frequency_sweep.hpp"
@@ -63,7 +64,11 @@ struct RunResult {
 // Throws InputError for a bad mesh or options, and for a placed body that makes no sense
 // (meshes/placement_checks.hpp), NumericalError for an added mass no body can have
 // (rao/plausibility.hpp); a frequency that fails is recorded in `failed`.
-RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {});
+// With `cancel` (set by apps/interruption.hpp on SIGINT or SIGTERM), the run stops between
+// frequencies, and once more before the mean drift and field points, throwing Cancelled (core/
+// cancellation.hpp) with the frequencies finished; nothing is written then.
+RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {},
+                   const Cancellation* cancel = nullptr);
 
 // Writes the outputs `spec.formats` asks for into spec.output_folder (created when missing) and
 // returns the files written. Nothing is written when the database has no frequency.

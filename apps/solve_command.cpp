@@ -7,13 +7,16 @@
 //
 // Progress "frequency k of n, elapsed, remaining" goes to stderr on a terminal (not with --quiet).
 // Exit codes: 0 everything solved; 2 some frequencies (or RAOs) failed, the others written;
-// 1 bad input or nothing solved (main.cpp), no file written.
+// 1 bad input, nothing solved or an implausible result (main.cpp), no file written; 130 / 143
+// interrupted by SIGINT / SIGTERM (apps/interruption.hpp): it stops after the frequency under
+// way, says how many were finished, and writes nothing, so earlier files stay as they were.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "apps/command_registry.hpp"
+#include "apps/interruption.hpp"
 #include "apps/output.hpp"
 #include "apps/run_file.hpp"
 #include "apps/run_from_wamit.hpp"
@@ -136,8 +139,21 @@ void run_solve(const SolveArguments& args) {
   // The sweep's steps: every frequency, and omega = 0 and infinity when the limits are wanted.
   const std::size_t steps = spec.omega.size() + (spec.frequency_limits ? 2 : 0);
   Progress progress("frequency", steps, progress_wanted(args.quiet));
-  const RunResult result =
-      run_case(spec, [&](std::size_t done, std::size_t) { progress.update(done); });
+  const Interruption interruption;
+  RunResult result;
+  try {
+    result = run_case(
+        spec, [&](std::size_t done, std::size_t) { progress.update(done); },
+        &interruption.cancellation());
+  } catch (const Cancelled& c) {
+    progress.finish();
+    std::fprintf(stderr,
+                 "hydrobem: interrupted by %s after %zu of %zu frequencies; nothing was written, "
+                 "the files in %s are as they were\n",
+                 interruption.signal_name(), c.done(), c.total(),
+                 spec.output_folder.string().c_str());
+    throw CLI::RuntimeError(interruption.exit_code());
+  }
   progress.finish();
   for (const auto& w : result.warnings) print_warning(w);
   if (result.database.frequency_count() == 0) {

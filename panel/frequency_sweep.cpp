@@ -8,7 +8,8 @@
 namespace hydrobem::panel {
 
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
-                        const SolverOptions& options, const SweepProgress& progress) {
+                        const SolverOptions& options, const SweepProgress& progress,
+                        const Cancellation* cancel) {
   options.validate();
   check_memory(surface, options);
   // In finite depth the limits use the sea-bed image series (A(0) renormalised:
@@ -23,17 +24,26 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
     if (progress) progress(done, total);
   };
   SweepResult result;
+  auto stop_if_cancelled = [&] {
+    if (cancel && cancel->requested()) {
+      throw Cancelled(result.solved.size() + result.failed.size(), request.omega.size(),
+                      "frequencies");
+    }
+  };
+  stop_if_cancelled();
   if (zero_limit) {
     result.added_mass_zero =
         limit_added_mass(surface, GreenFunctionChoice::Kind::ZeroFrequency, options);
     step_done();
   }
+  stop_if_cancelled();
   if (infinite_limit) {
     result.added_mass_infinite =
         limit_added_mass(surface, GreenFunctionChoice::Kind::InfiniteFrequency, options);
     step_done();
   }
   for (double omega : request.omega) {
+    stop_if_cancelled();
     try {
       result.solved.push_back(solve_frequency(surface, omega, request.headings_deg, options));
     } catch (const NumericalError& e) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cancellation.hpp"
 #include "panel/boundary_surface.hpp"
 #include "panel/frequency_solver.hpp"
 
@@ -35,7 +36,11 @@ struct SweepResult {
 // Called after each step with (steps done, steps in all); steps are the frequencies and limits.
 using SweepProgress = std::function<void(std::size_t done, std::size_t total)>;
 
+// With `cancel`, it is asked before each step (the limits, then each frequency: a frequency
+// already started is finished); once requested, the sweep throws Cancelled with the number of
+// frequencies of request.omega finished and their total.
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
-                        const SolverOptions& options, const SweepProgress& progress = {});
+                        const SolverOptions& options, const SweepProgress& progress = {},
+                        const Cancellation* cancel = nullptr);
 
 }  // namespace hydrobem::panel

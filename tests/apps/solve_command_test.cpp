@@ -1,6 +1,7 @@
 // `hydrobem solve` end to end: a small hemisphere run whose WAMIT files read back equal to the
 // database, the WAMIT input set route against the equivalent TOML run and against WAMIT's own
-// tables, and runs that fail or are interrupted leaving no truncated file.
+// tables, a run that fails leaving no file, and an interrupted run leaving the previous files.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,7 +11,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <thread>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -175,23 +179,76 @@ TEST(SolveRun, FailingRunLeavesNoOutputFile) {
   EXPECT_TRUE(files_under(folder / "results").empty());
 }
 
-TEST(SolveRun, InterruptedRunLeavesNoOutputFile) {
-  const auto folder = scratch_folder();
-  const auto run = write_hemisphere_run(folder, "symmetry = false", 1600, 40);
+// The bytes of every file under `folder`, by path.
+std::map<std::filesystem::path, std::string> snapshot(const std::filesystem::path& folder) {
+  std::map<std::filesystem::path, std::string> bytes;
+  for (const auto& f : files_under(folder)) {
+    std::ifstream in(f, std::ios::binary);
+    bytes[f] = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return bytes;
+}
+
+// Runs `hydrobem solve --quiet RUN`, sends `signal_number` after `delay`, and returns its wait
+// status; its stderr goes to `err`.
+int interrupted_solve(const std::filesystem::path& run, const std::filesystem::path& err,
+                      int signal_number, std::chrono::milliseconds delay) {
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
+  if (child < 0) return -1;
   if (child == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) dup2(fd, STDERR_FILENO);
     const std::string run_text = run.string();
     execl(HYDROBEM_BINARY, HYDROBEM_BINARY, "solve", "--quiet", run_text.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ASSERT_EQ(kill(child, SIGINT), 0);
+  std::this_thread::sleep_for(delay);
+  kill(child, signal_number);
   int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  EXPECT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be interrupted";
-  EXPECT_TRUE(files_under(folder / "results").empty());
+  waitpid(child, &status, 0);
+  return status;
+}
+
+// A floating hemisphere (256 panels, with its inertia, so every RAO is solved) with `count`
+// frequencies, its outputs in `folder`/results.
+std::filesystem::path write_floating_hemisphere_run(const std::filesystem::path& folder,
+                                                    int count) {
+  const auto path = folder / "run.toml";
+  std::ofstream(path) << "[mesh]\ngenerator = \"hemisphere\"\npanels = 256\n"
+                      << "[frequencies]\nunit = \"rad/s\"\nstart = 0.5\nstop = 3.0\ncount = "
+                      << count << "\n[headings]\nvalues = [0]\n"
+                      << "[mass]\ncog = [0.0, 0.0, -0.2]\ngyration_radii = [0.5, 0.5, 0.5]\n"
+                      << "[output]\nfolder = \"results\"\n";
+  return path;
+}
+
+// A run interrupted mid-sweep stops after the frequency under way, says how many it finished,
+// exits with 128 + the signal as shells expect, and leaves the previous run's files byte for
+// byte (no temporary file either).
+TEST(SolveRun, InterruptedRunLeavesThePreviousFilesAndSaysWhatWasDone) {
+  const auto folder = scratch_folder();
+  const auto good = write_floating_hemisphere_run(folder, 2);
+  ASSERT_EQ(run_hydrobem("solve --quiet \"" + good.string() + "\"", folder).exit_code, 0);
+  const auto before = snapshot(folder / "results");
+  ASSERT_GE(before.size(), 5u);
+
+  // The same run with 3000 frequencies lasts far longer than the delay (each one takes a few
+  // milliseconds or more); the signal comes once the sweep is under way.
+  const auto run = write_floating_hemisphere_run(folder, 3000);
+  for (const auto [signal_number, code, name] :
+       {std::tuple{SIGINT, 130, "SIGINT"}, std::tuple{SIGTERM, 143, "SIGTERM"}}) {
+    const auto err = folder / "stderr.txt";
+    const int status = interrupted_solve(run, err, signal_number, std::chrono::milliseconds(700));
+    const std::string message = read_text(err);
+    ASSERT_TRUE(WIFEXITED(status)) << name << " killed the run instead of stopping it";
+    EXPECT_EQ(WEXITSTATUS(status), code) << message;
+    EXPECT_NE(message.find(std::string("interrupted by ") + name + " after "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(" of 3000 frequencies; nothing was written"), std::string::npos)
+        << message;
+    EXPECT_EQ(snapshot(folder / "results"), before) << "after " << name;
+  }
 }
 
 }  // namespace
