@@ -91,14 +91,14 @@ void record(std::vector<Tally>& tallies, Eigen::Index mode, double excess,
   t.worst.frequencies = count;
 }
 
-void collect(const std::vector<Tally>& tallies, std::size_t resolved,
+void collect(const std::vector<Tally>& tallies, std::size_t checked,
              std::vector<PlausibilityWarning>& out) {
   for (const Tally& t : tallies) {
     if (t.worst.frequencies == 0) continue;
     PlausibilityWarning w = t.worst;
     std::ostringstream m;
     m << "implausible " << (w.check == "haskind" ? "excitation" : "damping") << ", "
-      << mode_text(w.mode - 1) << ", at " << w.frequencies << " of the " << resolved
+      << mode_text(w.mode - 1) << ", at " << w.frequencies << " of the " << checked
       << " frequencies checked (resolved, below any irregular frequency); worst at omega = " << number(w.omega) << " rad/s";
     if (w.check == "haskind") {
       m << ", heading " << number(*w.heading_deg) << " deg: the direct and Haskind excitations "
@@ -108,6 +108,11 @@ void collect(const std::vector<Tally>& tallies, std::size_t resolved,
       m << ": B" << w.mode << w.mode << " = " << number(w.value) << ", below -"
         << number(w.limit) << " (" << 100.0 * kNegativeDampingTolerance
         << "% of omega rho V_ref L^2); a body cannot absorb energy from its own waves";
+    }
+    if (2 * w.frequencies > checked) {  // not one frequency: the mesh or the body is at fault
+      m << "; at most of the frequencies checked, so the solve as a whole is wrong (a broken or "
+           "inside-out mesh), and no file was written";
+      throw NumericalError(m.str());
     }
     m << "; an irregular frequency (no lid) or a broken mesh is the usual cause";
     w.message = m.str();
@@ -138,11 +143,11 @@ std::vector<PlausibilityWarning> check_plausibility(const HydroDatabase& db,
   const double highest = std::min(
       body.resolved_omega, body.lid ? std::numeric_limits<double>::infinity()
                                     : irregular_frequency_bound(waterplane, db.g));
-  std::size_t resolved = 0;
+  std::size_t checked = 0;
   for (std::size_t k = 0; k < db.omega.size(); ++k) {
     const double omega = db.omega[k];
     if (omega > highest) continue;
-    ++resolved;
+    ++checked;
     if (k < db.damping.size()) {
       const Eigen::MatrixXd& b = db.damping[k];
       for (Eigen::Index j = 0; j < b.rows(); ++j) {
@@ -157,9 +162,16 @@ std::vector<PlausibilityWarning> check_plausibility(const HydroDatabase& db,
     if (k < db.haskind.size() && k < db.excitation.size() && db.excitation[k].cols() > 0) {
       const Eigen::MatrixXcd& x = db.excitation[k];
       const Eigen::MatrixXcd& h = db.haskind[k];
+      // The largest force over the translations of every body, for the floor.
+      double force = 0.0;
+      for (Eigen::Index j = 0; j < x.rows(); ++j) {
+        if (j % 6 < 3) force = std::max(force, x.row(j).cwiseAbs().maxCoeff());
+      }
       for (Eigen::Index i = 0; i < x.rows(); ++i) {
-        const double floor = 1e-3 * db.rho * db.g *
-                             std::pow(s.reference_volume, 2.0 / 3.0) * s.length(i);
+        const double floor =
+            std::max(kHaskindFloor * force,
+                     1e-3 * db.rho * db.g * std::pow(s.reference_volume, 2.0 / 3.0)) *
+            s.length(i);
         const double scale = std::max({x.row(i).cwiseAbs().maxCoeff(),
                                        h.row(i).cwiseAbs().maxCoeff(), floor});
         const double limit = kHaskindTolerance * scale;
@@ -174,8 +186,8 @@ std::vector<PlausibilityWarning> check_plausibility(const HydroDatabase& db,
     }
   }
   std::vector<PlausibilityWarning> warnings;
-  collect(damping, resolved, warnings);
-  collect(haskind, resolved, warnings);
+  collect(damping, checked, warnings);
+  collect(haskind, checked, warnings);
   return warnings;
 }
 

@@ -36,9 +36,17 @@
 //  the radiation potentials by the Haskind relation (Newman 1962, J. Ship Res. 6) are the same
 //  force; the validation finds them within 1.6% of the mode's largest |X| over headings at
 //  resolved frequencies. The guard fires, at a resolved frequency, when
-//      |X_i - X_i^H| > kHaskindTolerance max(max_h |X_ih|, |X_ih^H|, 1e-3 rho g V_ref^{2/3} L_i)
-//  (10%; the floor keeps modes that vanish by symmetry out). A warning for the same reason as
-//  the damping: an irregular frequency spoils the two differently at that frequency only.
+//      |X_i - X_i^H| > kHaskindTolerance max(max_h |X_ih|, |X_ih^H|, F_i)
+//  (10%), with the floor F_i = max(kHaskindFloor F, 1e-3 rho g V_ref^{2/3}) L_i, F the largest
+//  translational force over headings: the two integrals have integrands of the size of the
+//  largest force times the lever L_i, and their mesh error is a share of that, not of a mode
+//  that nearly cancels (a barge's roll, a mode that vanishes by symmetry). The floor allows
+//  2% of F L_i. A warning for the same reason as the damping: an irregular frequency spoils the
+//  two differently at that frequency only.
+//
+//  A damping or Haskind guard that fires at more than half the frequencies it checks is an
+//  error instead: no longer local, it shows the mesh or the body is wrong (an inside-out part of
+//  the mesh does this), and the whole sweep with it.
 //
 // A mesh that loses panels at the waterline is refused before the solve, not here: body panels
 // above z = 0 are an InputError (panel/boundary_surface.hpp, meshes/placement_checks.hpp), and
@@ -57,6 +65,7 @@ inline constexpr double kAddedMassFactor = 10.0;
 inline constexpr double kNegativeAddedMassFactor = 1.0;
 inline constexpr double kNegativeDampingTolerance = 0.02;
 inline constexpr double kHaskindTolerance = 0.10;
+inline constexpr double kHaskindFloor = 0.2;
 
 // What the database does not say about the body: its size about the coefficients' origin.
 struct BodyScale {
@@ -92,7 +101,8 @@ struct PlausibilityWarning {
 double irregular_frequency_bound(double waterplane_area, double g);
 
 // Runs the guards on `db` (dimensional, about the origin of `scale.radius`; needs restoring and
-// displaced_volumes). Throws NumericalError for an implausible added mass; returns the warnings.
+// displaced_volumes). Throws NumericalError for an implausible added mass, or for a damping or
+// Haskind guard firing at most of the frequencies checked; returns the other warnings.
 std::vector<PlausibilityWarning> check_plausibility(const HydroDatabase& db,
                                                     const BodyScale& scale);
 

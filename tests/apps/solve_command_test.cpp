@@ -21,6 +21,8 @@
 
 #include "apps/run_file.hpp"
 #include "apps/run_pipeline.hpp"
+#include "meshes/gdf_io.hpp"
+#include "meshes/generators.hpp"
 #include "rao/wamit_reader.hpp"
 #include "tests/apps/cli_runner.hpp"
 
@@ -176,6 +178,40 @@ TEST(SolveRun, FailingRunLeavesNoOutputFile) {
   const CommandResult r = run_hydrobem("solve --quiet \"" + run.string() + "\"", folder);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+  EXPECT_TRUE(files_under(folder / "results").empty());
+}
+
+// A hemisphere with a quarter of its panels below the waterline turned inside out (each third
+// one, its corners reversed) passes the mesh checks with warnings, but its direct and Haskind
+// excitations disagree at every frequency: the plausibility guard stops the run, nothing written.
+TEST(SolveRun, InsideOutPanelsStopTheRunWithTheHaskindGuardsNumbers) {
+  const auto folder = scratch_folder();
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 256;
+  meshes::Mesh mesh = meshes::generate_hemisphere(hemisphere);
+  std::size_t flipped = 0;
+  for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
+    auto& v = mesh.panels[i].vertex;
+    const bool below = std::all_of(v.begin(), v.end(), [&](int k) {
+      return mesh.vertices[static_cast<std::size_t>(k)].z() < -1e-9;
+    });
+    if (below && i % 3 == 0 && !mesh.panels[i].is_triangle()) {
+      std::reverse(v.begin(), v.end());
+      ++flipped;
+    }
+  }
+  ASSERT_GT(flipped, 40u);
+  meshes::write_gdf(mesh, (folder / "flipped.gdf").string());
+  const auto run = folder / "run.toml";
+  std::ofstream(run) << "[mesh]\nfile = \"flipped.gdf\"\n[frequencies]\nunit = \"rad/s\"\n"
+                     << "start = 1.0\nstop = 3.0\ncount = 3\n[headings]\nvalues = [0]\n"
+                     << "[mass]\ncog = [0.0, 0.0, -0.2]\ngyration_radii = [0.5, 0.5, 0.5]\n"
+                     << "[output]\nfolder = \"results\"\n";
+  const CommandResult r = run_hydrobem("solve --quiet --json \"" + run.string() + "\"", folder);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("implausible excitation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the direct and Haskind excitations differ by"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no file was written"), std::string::npos) << r.err;
   EXPECT_TRUE(files_under(folder / "results").empty());
 }
 

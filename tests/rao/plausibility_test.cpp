@@ -50,6 +50,30 @@ TEST(Plausibility, WamitHemisphereAndCylinderPassEveryGuard) {
   EXPECT_TRUE(check_plausibility(cylinder, s).empty());
 }
 
+TEST(Plausibility, WamitFpsoAndSemiPassEveryGuard) {
+  // Radius and draft from their .gdf files (largest vertex distance from the origin, deepest
+  // vertex); volumes from WAMIT's fpso.out and the VolturnUS-S report (Allen et al. 2020,
+  // NREL/TP-5000-76773: 20206 m^3); the .mmx is not in tests/data for these two.
+  HydroDatabase fpso = read_wamit_tables(kWamit / "07_fpso_ship_higherorder_deep" / "fpso", kScaling);
+  ASSERT_GT(fpso.frequency_count(), 10u);
+  fpso.displaced_volumes = Eigen::Vector3d::Constant(97960.8);
+  BodyScale f;
+  f.radius = 100.896;
+  f.draft = 12.0;
+  f.lid = true;  // the whole sweep is checked
+  EXPECT_TRUE(check_plausibility(fpso, f).empty());
+
+  HydroDatabase semi = read_wamit_tables(
+      kWamit / "09_IEA15MW_VolturnUS-S_semi_h200" / "IEA-15-240-RWT-UMaineSemi", kScaling);
+  ASSERT_GT(semi.frequency_count(), 10u);
+  semi.displaced_volumes = Eigen::Vector3d::Constant(20206.0);
+  BodyScale s;
+  s.radius = 61.351;
+  s.draft = 20.0;
+  s.lid = true;
+  EXPECT_TRUE(check_plausibility(semi, s).empty());
+}
+
 TEST(Plausibility, AddedMassFarBeyondTheBodysScaleStopsTheRun) {
   HydroDatabase db = hemisphere();
   db.added_mass[7](2, 2) *= 1e3;  // a body placed or scaled wrongly
@@ -110,6 +134,10 @@ TEST(Plausibility, HaskindDisagreeingWithTheDirectExcitationIsAWarning) {
   ASSERT_TRUE(warnings[0].heading_deg.has_value());
   EXPECT_NEAR(warnings[0].value, 0.3 * std::abs(db.excitation[k](2, 0)),
               1e-9 * std::abs(db.excitation[k](2, 0)));
+  // Wrong at most frequencies: the mesh, not one frequency, is at fault, and the run stops.
+  HydroDatabase everywhere = db;
+  for (std::size_t f = 0; f < everywhere.frequency_count(); ++f) everywhere.haskind[f] *= 1.3;
+  EXPECT_THROW(check_plausibility(everywhere, hemisphere_scale()), NumericalError);
   // Without a lid the frequencies above the first irregular frequency are left out.
   BodyScale no_lid = hemisphere_scale();
   no_lid.lid = false;
