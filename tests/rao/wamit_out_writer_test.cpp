@@ -94,6 +94,9 @@ WamitOutInfo sphere_info() {
   info.run_title = "WAMIT's tables of 01_hemisphere_R1_deep_quarter, rewritten by hydrobem";
   info.body_panels = 400;
   info.run_date = "13-Dec-2026  --  12:00:00";
+  // Warning lines below the title, as solve writes them: the readers must skip them.
+  info.warnings = {"implausible damping, mode 3 (heave), at 1 of the 10 frequencies checked",
+                   "omega = 2.000000 rad/s failed: singular matrix"};
   return info;
 }
 
