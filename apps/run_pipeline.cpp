@@ -369,7 +369,8 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress,
 
   result.database = to_database(spec, result.mesh, sweep, result.hydrostatics);
   // About the global origin, as solved; throws for an impossible added mass, before any file.
-  result.plausibility = rao::check_plausibility(result.database, body_scale(result.mesh, resolved, result.lid_panels > 0));
+  result.plausibility = rao::check_plausibility(
+      result.database, body_scale(result.mesh, resolved, result.lid_panels > 0));
   for (const auto& w : result.plausibility) result.warnings.push_back(w.message);
   const bool global_frame = !frame || frame->is_global();
   if (!global_frame) rao::express_in_body_frame(result.database, *frame);

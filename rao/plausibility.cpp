@@ -42,8 +42,7 @@ Scales scales_of(const HydroDatabase& db, const BodyScale& body) {
 
 std::string mode_text(Eigen::Index mode) {
   std::string text = "mode " + std::to_string(mode + 1);
-  if (mode < 6) text += std::string(" (") + kModeNames[mode] + ")";
-  return text;
+  return text + " (" + kModeNames[mode % 6] + ")";
 }
 
 std::string number(double value) {
@@ -99,7 +98,8 @@ void collect(const std::vector<Tally>& tallies, std::size_t checked,
     std::ostringstream m;
     m << "implausible " << (w.check == "haskind" ? "excitation" : "damping") << ", "
       << mode_text(w.mode - 1) << ", at " << w.frequencies << " of the " << checked
-      << " frequencies checked (resolved, below any irregular frequency); worst at omega = " << number(w.omega) << " rad/s";
+      << " frequencies checked (resolved, below any irregular frequency); worst at omega = "
+      << number(w.omega) << " rad/s";
     if (w.check == "haskind") {
       m << ", heading " << number(*w.heading_deg) << " deg: the direct and Haskind excitations "
         << "differ by " << number(w.value) << ", more than the limit " << number(w.limit)

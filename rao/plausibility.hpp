@@ -4,19 +4,21 @@
 // the validation measured (docs/validation.md, "Plausibility guards"):
 //
 //  ADDED MASS (an error, NumericalError): the diagonal A_jj, at every frequency and in the limits
-//  A(0), A(inf), against the body's own scale. The added mass is the kinetic energy of the fluid
-//  the body moves, A_jj = rho int_S Re(phi_j) n_j dS with |n_j| <= 1 (translations) or <= R
-//  (rotations, R the largest distance of the wetted surface from the origin of the coefficients),
-//  so it scales as rho V_ref L_j^2 with L_j = 1 or R. The reference volume is
+//  A(0), A(inf), against the body's own scale. A_jj = -rho Re int_S phi_j n_j dS
+//  (panel/frequency_solver.hpp; at infinite frequency the kinetic energy of the fluid the body
+//  moves) with |n_j| <= 1 (translations) or <= R (rotations, R the largest distance of the
+//  wetted surface from the origin of the coefficients), so it scales as rho V_ref L_j^2 with
+//  L_j = 1 or R. The reference volume is
 //      V_ref = max(V, A_wp^{3/2}),
 //  V the displaced volume, A_wp = C33 / (rho g) the waterplane area: a flat body has little
 //  volume but moves the fluid under its whole waterplane (a floating disk of radius a has
 //  A33(inf) = (4/3) rho a^3 = 0.24 rho A_wp^{3/2}, half the (8/3) rho a^3 of the disk in unbounded
-//  fluid, Newman 1977, "Marine Hydrodynamics", ch. 4). In finite depth the squeeze flow under a flat bottom at
-//  clearance c = h - T adds a factor A_wp^{1/2} / c (lubrication: rho pi a^4 / (8 c) for a disk),
-//  so V_ref is multiplied by max(1, A_wp^{1/2} / c). Bounds:
-//      A_jj > kAddedMassFactor rho V_ref L_j^2          (10: the bodies of the validation reach
-//                                                        at most about 1 rho V_ref)
+//  fluid, Newman 1977, "Marine Hydrodynamics", ch. 4). In finite depth the squeeze flow under a
+//  flat bottom at clearance c = h - T is of order rho A_wp^2 / c (lubrication: rho pi a^4 /
+//  (8 c) for a disk), so V_ref is multiplied by max(1, A_wp^{1/2} / c). Bounds:
+//      A_jj > kAddedMassFactor rho V_ref L_j^2          (10: WAMIT's hemisphere, cylinder, FPSO
+//                                                        and semi of tests/data reach at most
+//                                                        1.43, the semi's heave, none below 0)
 //      A_jj < -kNegativeAddedMassFactor rho V_ref L_j^2 (1: negative added mass is physical near
 //                                                        the free surface, McIver & Evans 1984,
 //                                                        J. Eng. Math. 18, but a fraction of rho V)

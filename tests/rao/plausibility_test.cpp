@@ -54,7 +54,8 @@ TEST(Plausibility, WamitFpsoAndSemiPassEveryGuard) {
   // Radius and draft from their .gdf files (largest vertex distance from the origin, deepest
   // vertex); volumes from WAMIT's fpso.out and the VolturnUS-S report (Allen et al. 2020,
   // NREL/TP-5000-76773: 20206 m^3); the .mmx is not in tests/data for these two.
-  HydroDatabase fpso = read_wamit_tables(kWamit / "07_fpso_ship_higherorder_deep" / "fpso", kScaling);
+  HydroDatabase fpso =
+      read_wamit_tables(kWamit / "07_fpso_ship_higherorder_deep" / "fpso", kScaling);
   ASSERT_GT(fpso.frequency_count(), 10u);
   fpso.displaced_volumes = Eigen::Vector3d::Constant(97960.8);
   BodyScale f;
