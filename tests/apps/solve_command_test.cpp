@@ -1,6 +1,7 @@
 // `hydrobem solve` end to end: a small hemisphere run whose WAMIT files read back equal to the
 // database, the WAMIT input set route against the equivalent TOML run and against WAMIT's own
-// tables, and runs that fail or are interrupted leaving no truncated file.
+// tables, a run that fails leaving no file, and an interrupted run leaving the previous files.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,13 +11,18 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <thread>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/run_file.hpp"
 #include "apps/run_pipeline.hpp"
+#include "meshes/gdf_io.hpp"
+#include "meshes/generators.hpp"
 #include "rao/wamit_reader.hpp"
 #include "tests/apps/cli_runner.hpp"
 
@@ -96,6 +102,15 @@ TEST(SolveRun, PotRouteReproducesTheEquivalentTomlRun) {
   const auto summary = nlohmann::json::parse(pot.out);
   EXPECT_EQ(summary["solved"], 2);
   EXPECT_EQ(summary["body_panels"], 400);
+  // Hulme's hemisphere, as WAMIT meshes it, passes every plausibility guard
+  // (rao/plausibility.hpp); the run's other warnings are in the .out, one line each.
+  ASSERT_TRUE(summary["plausibility"].is_array());
+  EXPECT_TRUE(summary["plausibility"].empty()) << summary["plausibility"].dump();
+  const std::string out_file = read_text(folder / "pot/sphere_two_frequencies.out");
+  ASSERT_FALSE(summary["warnings"].empty());
+  for (const auto& w : summary["warnings"]) {
+    EXPECT_NE(out_file.find(" hydrobem warning: " + w.get<std::string>()), std::string::npos) << w;
+  }
 
   const rao::WamitScaling scaling{1025.0, 9.80665, 1.0};
   const rao::HydroDatabase a = rao::read_wamit_tables(folder / "pot/sphere_two_frequencies", scaling);
@@ -166,23 +181,110 @@ TEST(SolveRun, FailingRunLeavesNoOutputFile) {
   EXPECT_TRUE(files_under(folder / "results").empty());
 }
 
-TEST(SolveRun, InterruptedRunLeavesNoOutputFile) {
+// A hemisphere with a quarter of its panels below the waterline turned inside out (each third
+// one, its corners reversed) passes the mesh checks with warnings, but its direct and Haskind
+// excitations disagree at every frequency: the plausibility guard stops the run, nothing written.
+TEST(SolveRun, InsideOutPanelsStopTheRunWithTheHaskindGuardsNumbers) {
   const auto folder = scratch_folder();
-  const auto run = write_hemisphere_run(folder, "symmetry = false", 1600, 40);
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 256;
+  meshes::Mesh mesh = meshes::generate_hemisphere(hemisphere);
+  std::size_t flipped = 0;
+  for (std::size_t i = 0; i < mesh.panels.size(); ++i) {
+    auto& v = mesh.panels[i].vertex;
+    const bool below = std::all_of(v.begin(), v.end(), [&](int k) {
+      return mesh.vertices[static_cast<std::size_t>(k)].z() < -1e-9;
+    });
+    if (below && i % 3 == 0 && !mesh.panels[i].is_triangle()) {
+      std::reverse(v.begin(), v.end());
+      ++flipped;
+    }
+  }
+  ASSERT_GT(flipped, 40u);
+  meshes::write_gdf(mesh, (folder / "flipped.gdf").string());
+  const auto run = folder / "run.toml";
+  std::ofstream(run) << "[mesh]\nfile = \"flipped.gdf\"\n[frequencies]\nunit = \"rad/s\"\n"
+                     << "start = 1.0\nstop = 3.0\ncount = 3\n[headings]\nvalues = [0]\n"
+                     << "[mass]\ncog = [0.0, 0.0, -0.2]\ngyration_radii = [0.5, 0.5, 0.5]\n"
+                     << "[output]\nfolder = \"results\"\n";
+  const CommandResult r = run_hydrobem("solve --quiet --json \"" + run.string() + "\"", folder);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("implausible excitation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the direct and Haskind excitations differ by"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no file was written"), std::string::npos) << r.err;
+  EXPECT_TRUE(files_under(folder / "results").empty());
+}
+
+// The bytes of every file under `folder`, by path.
+std::map<std::filesystem::path, std::string> snapshot(const std::filesystem::path& folder) {
+  std::map<std::filesystem::path, std::string> bytes;
+  for (const auto& f : files_under(folder)) {
+    std::ifstream in(f, std::ios::binary);
+    bytes[f] = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return bytes;
+}
+
+// Runs `hydrobem solve --quiet RUN`, sends `signal_number` after `delay`, and returns its wait
+// status; its stderr goes to `err`.
+int interrupted_solve(const std::filesystem::path& run, const std::filesystem::path& err,
+                      int signal_number, std::chrono::milliseconds delay) {
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
+  if (child < 0) return -1;
   if (child == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) dup2(fd, STDERR_FILENO);
     const std::string run_text = run.string();
     execl(HYDROBEM_BINARY, HYDROBEM_BINARY, "solve", "--quiet", run_text.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  ASSERT_EQ(kill(child, SIGINT), 0);
+  std::this_thread::sleep_for(delay);
+  kill(child, signal_number);
   int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  EXPECT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be interrupted";
-  EXPECT_TRUE(files_under(folder / "results").empty());
+  waitpid(child, &status, 0);
+  return status;
+}
+
+// A floating hemisphere (256 panels, with its inertia, so every RAO is solved) with `count`
+// frequencies, its outputs in `folder`/results.
+std::filesystem::path write_floating_hemisphere_run(const std::filesystem::path& folder,
+                                                    int count) {
+  const auto path = folder / "run.toml";
+  std::ofstream(path) << "[mesh]\ngenerator = \"hemisphere\"\npanels = 256\n"
+                      << "[frequencies]\nunit = \"rad/s\"\nstart = 0.5\nstop = 3.0\ncount = "
+                      << count << "\n[headings]\nvalues = [0]\n"
+                      << "[mass]\ncog = [0.0, 0.0, -0.2]\ngyration_radii = [0.5, 0.5, 0.5]\n"
+                      << "[output]\nfolder = \"results\"\n";
+  return path;
+}
+
+// A run interrupted mid-sweep stops after the frequency under way, says how many it finished,
+// exits with 128 + the signal as shells expect, and leaves the previous run's files byte for
+// byte (no temporary file either).
+TEST(SolveRun, InterruptedRunLeavesThePreviousFilesAndSaysWhatWasDone) {
+  const auto folder = scratch_folder();
+  const auto good = write_floating_hemisphere_run(folder, 2);
+  ASSERT_EQ(run_hydrobem("solve --quiet \"" + good.string() + "\"", folder).exit_code, 0);
+  const auto before = snapshot(folder / "results");
+  ASSERT_GE(before.size(), 5u);
+
+  // The same run with 3000 frequencies lasts far longer than the delay (each one takes a few
+  // milliseconds or more); the signal comes once the sweep is under way.
+  const auto run = write_floating_hemisphere_run(folder, 3000);
+  for (const auto [signal_number, code, name] :
+       {std::tuple{SIGINT, 130, "SIGINT"}, std::tuple{SIGTERM, 143, "SIGTERM"}}) {
+    const auto err = folder / "stderr.txt";
+    const int status = interrupted_solve(run, err, signal_number, std::chrono::milliseconds(700));
+    const std::string message = read_text(err);
+    ASSERT_TRUE(WIFEXITED(status)) << name << " killed the run instead of stopping it";
+    EXPECT_EQ(WEXITSTATUS(status), code) << message;
+    EXPECT_NE(message.find(std::string("interrupted by ") + name + " after "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(" of 3000 frequencies; nothing was written"), std::string::npos)
+        << message;
+    EXPECT_EQ(snapshot(folder / "results"), before) << "after " << name;
+  }
 }
 
 }  // namespace
