@@ -1,3 +1,3 @@
 hydrobem_add_library(core
-  SOURCES error.cpp atomic_file.cpp dispersion.cpp text_reader.cpp toml_reader.cpp
+  SOURCES error.cpp atomic_file.cpp dispersion.cpp text_reader.cpp toml_reader.cpp text_format.cpp
   DEPS Eigen3::Eigen tomlplusplus::tomlplusplus)

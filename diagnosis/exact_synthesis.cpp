@@ -14,6 +14,7 @@
 #include <fftw3.h>
 
 #include "core/atomic_file.hpp"
+#include "core/text_format.hpp"
 #include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "diagnosis/slender_suction.hpp"
@@ -31,27 +32,6 @@ constexpr int kSuctionPadding = 8;              // the suction's FFT grid, in re
 constexpr int kMaxLinearisationIterations = 500;
 constexpr double kLinearisationTolerance = 1e-10;
 constexpr std::uint64_t kPhaseStream = 1, kFrequencyStream = 2, kNoiseStream = 3;
-
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
-}
-
-std::string toml_number(double value) {
-  std::string text = number(value);
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
-  return text;
-}
-
-std::string toml_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 
 void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw InputError("", 0, field, message);
@@ -117,7 +97,7 @@ std::vector<ExactComponent> sea_components(const ExactSynthesisSpec& spec, const
     width = (high - low) / spec.sea.components;
     for (int n = 0; n < spec.sea.components; ++n) omegas.push_back(low + width * (n + uniform(jitter)));
   }
-  require(!omegas.empty(), "sea", "no wave component lies in [" + number(low) + ", " + number(high) + "] rad/s");
+  require(!omegas.empty(), "sea", "no wave component lies in [" + number_text(low) + ", " + number_text(high) + "] rad/s");
   const double offset = parameter(spec.hidden, Cause::HeadingOffset, "heading_offset_deg");
   const Effect* kelvin = find_effect(spec.hidden, Cause::FrequencyDependentHeading);
   const double g = spec.ship.table.g, depth = spec.ship.table.depth;
@@ -273,8 +253,6 @@ std::string run_name(int repeat) {
   return buffer;
 }
 
-std::string vector3(const Eigen::Vector3d& v) { return "[" + toml_number(v.x()) + ", " + toml_number(v.y()) + ", " + toml_number(v.z()) + "]"; }
-
 void write_experiment_toml(const ExactSynthesisSpec& spec, const std::filesystem::path& folder) {
   const rao::HydroDatabase& table = spec.ship.table;
   write_file_atomically(folder / "experiment.toml", [&](std::ostream& out) {
@@ -286,8 +264,8 @@ void write_experiment_toml(const ExactSynthesisSpec& spec, const std::filesystem
     out << "gravity_m_s2 = " << toml_number(table.g) << "\n\n";
     out << "[ship]\ntables = " << toml_string("tables/" + spec.name) << '\n';
     out << "mass_kg = " << toml_number(spec.ship.mass.mass) << '\n';
-    out << "cog_m = " << vector3(spec.ship.mass.center_of_gravity) << '\n';
-    out << "gyration_radii_m = " << vector3(spec.ship.mass.gyration_radii) << '\n';
+    out << "cog_m = " << toml_vector(spec.ship.mass.center_of_gravity) << '\n';
+    out << "gyration_radii_m = " << toml_vector(spec.ship.mass.gyration_radii) << '\n';
     for (const auto& [key, value] : {std::pair{"length_m", spec.ship.length}, std::pair{"beam_m", spec.ship.beam}, std::pair{"draft_m", spec.ship.draft}})
       if (value) out << key << " = " << toml_number(*value) << '\n';
     for (const experiments::Gauge& g : spec.gauges)
@@ -311,9 +289,9 @@ void write_run(const ExactSynthesisSpec& spec, const ExactRepeat& r, int repeat,
     for (int mode = 0; mode < 6; ++mode) out << ',' << experiments::column_name(experiments::mode_at(mode));
     out << '\n';
     for (Eigen::Index n = 0; n < r.motions.rows(); ++n) {
-      out << number(r.step * static_cast<double>(n));
-      for (const Eigen::VectorXd& eta : r.gauges) out << ',' << number(eta[n]);
-      for (int mode = 0; mode < 6; ++mode) out << ',' << number(mode >= 3 ? r.motions(n, mode) / kDegree : r.motions(n, mode));
+      out << number_text(r.step * static_cast<double>(n));
+      for (const Eigen::VectorXd& eta : r.gauges) out << ',' << number_text(eta[n]);
+      for (int mode = 0; mode < 6; ++mode) out << ',' << number_text(mode >= 3 ? r.motions(n, mode) / kDegree : r.motions(n, mode));
       out << '\n';
     }
   });
@@ -349,10 +327,10 @@ void ExactSynthesisSpec::validate() const {
   require(std::isfinite(sea.heading_deg), "sea.heading_deg", "must be finite");
   require(sea.components >= 1, "sea.components", "must be >= 1");
   const auto [low, high] = sea_band(*this);
-  require(low > 0.0 && high > low, "sea.omega_min", "the sea's range [" + number(low) + ", " + number(high) + "] rad/s is empty");
+  require(low > 0.0 && high > low, "sea.omega_min", "the sea's range [" + number_text(low) + ", " + number_text(high) + "] rad/s is empty");
   require(low >= table.omega_min() * (1.0 - 1e-9) && high <= table.omega_max() * (1.0 + 1e-9), "sea.omega_max",
-          "the sea's range [" + number(low) + ", " + number(high) + "] rad/s must lie inside the table's [" + number(table.omega_min()) + ", " +
-              number(table.omega_max()) + "] rad/s");
+          "the sea's range [" + number_text(low) + ", " + number_text(high) + "] rad/s must lie inside the table's [" + number_text(table.omega_min()) + ", " +
+              number_text(table.omega_max()) + "] rad/s");
   for (const auto& [field, f] : {std::pair{"noise.gauge_fraction", noise.gauge_fraction}, std::pair{"noise.motion_fraction", noise.motion_fraction}})
     require(f >= 0.0 && f < 10.0, field, "must lie in [0, 10)");
   require(repeats >= 1, "output.repeats", "must be >= 1");
@@ -360,7 +338,7 @@ void ExactSynthesisSpec::validate() const {
   require(sample_rate > 0.0 && std::isfinite(sample_rate), "output.sample_rate", "must be > 0 Hz");
   require(sample_count(*this) >= 16, "output.duration", "must hold at least 16 samples at the sample rate");
   require(high < kPi * sample_rate, "output.sample_rate",
-          "is " + number(sample_rate) + " Hz: its Nyquist frequency " + number(kPi * sample_rate) + " rad/s lies below the sea's " + number(high) + " rad/s");
+          "is " + number_text(sample_rate) + " Hz: its Nyquist frequency " + number_text(kPi * sample_rate) + " rad/s lies below the sea's " + number_text(high) + " rad/s");
   for (std::size_t i = 0; i < hidden.size(); ++i) {
     hidden[i].validate();
     require(hidden[i].cause != Cause::None, "effects.cause", "'none' is not an effect to hide");

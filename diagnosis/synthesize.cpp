@@ -27,6 +27,7 @@
 #include <random>
 
 #include "core/atomic_file.hpp"
+#include "core/text_format.hpp"
 #include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "rao/wamit_writer.hpp"
@@ -53,28 +54,6 @@ void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw InputError("", 0, field, message);
 }
 
-std::string number(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g", value);
-  return buffer;
-}
-
-// A TOML float (always with a '.' or an exponent, so it never reads back as an integer).
-std::string toml_number(double value) {
-  std::string text = number(value);
-  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
-  return text;
-}
-
-std::string toml_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 const Effect* find_effect(const std::vector<Effect>& effects, Cause cause) {
   for (const Effect& e : effects)
     if (e.cause == cause) return &e;
@@ -96,15 +75,15 @@ double heading_in_table(const rao::HydroDatabase& table, double heading, const s
     if (h >= *low - kSlack && h <= *high + kSlack) return std::clamp(h, *low, *high);
   }
   throw InputError("", 0, field,
-                   "a wave heading of " + number(heading) + " deg lies outside the table's heading range [" + number(*low) +
-                       ", " + number(*high) + "] deg (the table is interpolated, never extrapolated)");
+                   "a wave heading of " + number_text(heading) + " deg lies outside the table's heading range [" + number_text(*low) +
+                       ", " + number_text(*high) + "] deg (the table is interpolated, never extrapolated)");
 }
 
 void require_in_frequency_range(const timedomain::ExcitationTable& table, double omega, const std::string& field) {
   constexpr double kSlack = 1e-9;
   require(omega >= table.omega_min() * (1.0 - kSlack) && omega <= table.omega_max() * (1.0 + kSlack), field,
-          "a wave component at " + number(omega) + " rad/s lies outside the table's frequency range [" +
-              number(table.omega_min()) + ", " + number(table.omega_max()) + "] rad/s");
+          "a wave component at " + number_text(omega) + " rad/s lies outside the table's frequency range [" +
+              number_text(table.omega_min()) + ", " + number_text(table.omega_max()) + "] rad/s");
 }
 
 const timedomain::ExcitationTable& excitation_of(const SynthesisSpec& spec) { return *spec.ship.hydrodynamics->excitation; }
@@ -140,8 +119,8 @@ timedomain::SpectrumOptions spectrum_options(const SynthesisSpec& spec, int repe
   if (o.omega_max > 0.0) require_in_frequency_range(table, o.omega_max, "waves.omega_max");
   else o.omega_max = std::min(4.0 * wp, table.omega_max());
   require(o.omega_max > o.omega_min, "waves.peak_period",
-          "the spectrum's range 0.5 wp .. 4 wp (wp = " + number(wp) + " rad/s) does not overlap the table's frequencies [" +
-              number(table.omega_min()) + ", " + number(table.omega_max()) + "] rad/s");
+          "the spectrum's range 0.5 wp .. 4 wp (wp = " + number_text(wp) + " rad/s) does not overlap the table's frequencies [" +
+              number_text(table.omega_min()) + ", " + number_text(table.omega_max()) + "] rad/s");
   return o;
 }
 
@@ -171,7 +150,7 @@ PassingShip jittered_passing_ship(const SynthesisSpec& spec, int repeat) {
   ship.speed += spec.speed_spread * normal(random);
   ship.track_y += spec.track_spread * normal(random);
   require(ship.speed > 0.0, "passing_ship.speed_spread",
-          "repeat " + std::to_string(repeat + 1) + " drew a speed of " + number(ship.speed) + " m/s: make the spread smaller");
+          "repeat " + std::to_string(repeat + 1) + " drew a speed of " + number_text(ship.speed) + " m/s: make the spread smaller");
   return ship;
 }
 
@@ -198,7 +177,7 @@ std::vector<timedomain::WaveComponent> wake_components(const SynthesisSpec& spec
   // steep to use, and the record would alias them): the pattern stops at that frequency's angle.
   const double omega_max = excitation_of(spec).omega_max();
   require(omega_max / core::wave_number(omega_max, spec.depth, g) < ship.speed, "passing_ship.speed_m_s",
-          "at " + number(ship.speed) + " m/s every wave of the wake is faster than the table's last frequency " + number(omega_max) + " rad/s");
+          "at " + number_text(ship.speed) + " m/s every wave of the wake is faster than the table's last frequency " + number_text(omega_max) + " rad/s");
   options.max_angle_deg = std::min(options.max_angle_deg, wake::steady_wave_angle(omega_max, ship.speed, g, spec.depth) / kDegree);
   options.taper_deg = std::min(options.taper_deg, 0.5 * options.max_angle_deg);
   const wake::KelvinWake pattern(passing_hull(spec), ship.speed, g, spec.depth, options);
@@ -389,8 +368,8 @@ void write_csv(const std::filesystem::path& path, const std::string& comment, do
     out << '\n';
     const Eigen::Index samples = columns.values.front().size();
     for (Eigen::Index k = 0; k < samples; ++k) {
-      out << number(step * static_cast<double>(k));
-      for (const Eigen::VectorXd& v : columns.values) out << ',' << number(v[k]);
+      out << number_text(step * static_cast<double>(k));
+      for (const Eigen::VectorXd& v : columns.values) out << ',' << number_text(v[k]);
       out << '\n';
     }
   });
@@ -430,10 +409,6 @@ std::string run_name(int repeat) {
   return buffer;
 }
 
-std::string vector3(const Eigen::Vector3d& v) {
-  return "[" + toml_number(v.x()) + ", " + toml_number(v.y()) + ", " + toml_number(v.z()) + "]";
-}
-
 void write_experiment_toml(const SynthesisSpec& spec, const std::filesystem::path& folder) {
   const rao::HydroDatabase& table = spec.ship.hydrodynamics->table;
   write_file_atomically(folder / "experiment.toml", [&](std::ostream& out) {
@@ -445,8 +420,8 @@ void write_experiment_toml(const SynthesisSpec& spec, const std::filesystem::pat
     out << "gravity_m_s2 = " << toml_number(table.g) << "\n\n";
     out << "[ship]\ntables = " << toml_string("tables/" + spec.name) << '\n';
     out << "mass_kg = " << toml_number(spec.ship.mass.mass) << '\n';
-    out << "cog_m = " << vector3(spec.ship.mass.center_of_gravity) << '\n';
-    out << "gyration_radii_m = " << vector3(spec.ship.mass.gyration_radii) << '\n';
+    out << "cog_m = " << toml_vector(spec.ship.mass.center_of_gravity) << '\n';
+    out << "gyration_radii_m = " << toml_vector(spec.ship.mass.gyration_radii) << '\n';
     for (const auto& [key, value] : {std::pair{"length_m", spec.ship_length}, std::pair{"beam_m", spec.ship_beam}, std::pair{"draft_m", spec.ship_draft}})
       if (value) out << key << " = " << toml_number(*value) << '\n';
     for (const Gauge& g : spec.gauges)
@@ -521,7 +496,7 @@ void SynthesisSpec::validate() const {
   ship.mass.validate();
   const double table_depth = ship.hydrodynamics->table.depth;
   require(depth > 0.0 && (depth == table_depth || std::abs(depth - table_depth) <= 1e-9 * depth), "water_depth_m",
-          "is " + number(depth) + " m but the tables are for " + number(table_depth) + " m");
+          "is " + number_text(depth) + " m but the tables are for " + number_text(table_depth) + " m");
   require(!gauges.empty(), "gauges", "at least one gauge is needed (the first is the record's reference)");
   for (std::size_t i = 0; i < gauges.size(); ++i) {
     require(!gauges[i].name.empty() && gauges[i].name.find_first_of(",\"\n #") == std::string::npos, "gauges.name",
@@ -578,8 +553,8 @@ void synthesize_experiment(const SynthesisSpec& spec, const std::filesystem::pat
     const std::vector<timedomain::WaveComponent> components = true_components(spec, repeat, timing.samples);
     const double fastest = std::max_element(components.begin(), components.end(), [](const auto& a, const auto& b) { return a.omega < b.omega; })->omega;
     require(fastest < kPi * spec.sample_rate, "output.sample_rate",
-            "is " + number(spec.sample_rate) + " Hz: its Nyquist frequency " + number(kPi * spec.sample_rate) +
-                " rad/s lies below the waves' " + number(fastest) + " rad/s");
+            "is " + number_text(spec.sample_rate) + " Hz: its Nyquist frequency " + number_text(kPi * spec.sample_rate) +
+                " rad/s lies below the waves' " + number_text(fastest) + " rad/s");
     std::mt19937_64 random = repeat_generator(spec, repeat, kNoiseStream);
     Columns columns;
     for (const Gauge& g : spec.gauges) {
@@ -604,7 +579,7 @@ void synthesize_experiment(const SynthesisSpec& spec, const std::filesystem::pat
       Columns columns;
       append_motions(columns, motions);
       write_csv(folder / "decay" / (std::string(name) + "_01.csv"),
-                spec.name + ", " + name + " free decay from " + number(angle) + " deg (synthetic)", timing.sample_step, columns);
+                spec.name + ", " + name + " free decay from " + number_text(angle) + " deg (synthetic)", timing.sample_step, columns);
     }
   }
   write_tables(spec, folder / "tables" / spec.name);

@@ -2,7 +2,7 @@
 // Detection tests (tests/diagnosis/detection_*_test.cpp): an effect hidden in a synthetic
 // experiment made by synthesize_experiment (the time-domain truth: the Cummins stepper with the
 // hidden effect, plus sensor noise), then diagnosed as a user would (load the folder, default
-// candidates, compare the outcome). A test knows what it hid only to check the answer.
+// candidates but the stepper's radiation model, compare the outcome). A test knows what it hid only to check the answer.
 //
 // The case: the FPSO of tests/data/wamit/07 (roll damping 2 % of critical stated and true), a
 // gauge 80 m to starboard, a passing ship stated (250 m at 12 m/s on the track y = -300 m toward
@@ -99,6 +99,11 @@ inline Detected diagnose_synthetic(const std::vector<Effect>& hidden, std::uint6
   out.experiment = load_experiment(folder);
   DiagnosisOptions options;
   options.max_causes = passes;
+  // The truth of these experiments is the stepper, whose radiation is its fitted state-space
+  // model, not the table: the diagnosis is given that model, so that what it finds is the hidden
+  // effect and not the fit's own per cent off the table (that case is the exact synthesizer's,
+  // detection_exact_test.cpp, diagnosed with the tables as a user would be).
+  options.replay.radiation = RadiationModel::StateSpace;
   out.diagnosis = diagnose(out.experiment, stated_fpso(sea.horizontal_damping), options);
   std::filesystem::remove_all(folder);
   return out;
