@@ -236,7 +236,6 @@ struct ForwardModel::PreparedRun {
   std::vector<Vector6cd> wave_force;  // X(w, beta_nominal) e^{ik d} eta per bin
   std::vector<Vector6cd> suction;     // F_s(w) of gain 1; empty when not applicable
   std::string suction_why_not;
-  std::size_t band_first = 1, band_last = 0;       // the forcing band's bins
   Vector6d gauge_noise_response = Vector6d::Zero();  // s_g^2 (2 / L) sum_band |H_j|^2 (noise_floor)
 };
 
@@ -315,7 +314,6 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     const std::size_t count = std::min(grid.omega.size(), band.last + 1), from = std::max<std::size_t>(1, band.first / 2);
     prepared->eta.assign(grid.omega.size(), 0.0);
     for (std::size_t k = from; k < count; ++k) prepared->eta[k] = experiments::band_weight(k, band) * gauged[r].eta[k];
-    prepared->band_first = band.first, prepared->band_last = count > 0 ? count - 1 : 0;
     prepared->wave_force.assign(grid.omega.size(), Vector6cd::Zero());
     const double beta = prepared->heading_deg * kDeg;
     const double distance = gauge.x * std::cos(beta) + gauge.y * std::sin(beta);
@@ -371,12 +369,6 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
     noise_floor_.push_back(std::move(floor));
     measured_.push_back(std::move(m));
   }
-}
-
-FrequencyBand ForwardModel::wave_band(int run) const {
-  const PreparedRun& p = *runs_[static_cast<std::size_t>(run)];
-  if (p.band_last < p.band_first) return {0.0, 0.0};
-  return {p.grid->omega[p.band_first], p.grid->omega[p.band_last]};
 }
 
 Eigen::VectorXd ForwardModel::detrended(const Eigen::VectorXd& x, int run) const {

@@ -118,8 +118,6 @@ class ForwardModel {
   // (Parseval over the band's bins, both signs of frequency). A mode's floor: how far noise alone
   // keeps its error from zero.
   const std::vector<double>& noise_floor(int run) const { return noise_floor_[static_cast<std::size_t>(run)]; }
-  // The forcing band of `run` (rad/s).
-  FrequencyBand wave_band(int run) const;
 
   // The same model compared with other measured motions (samples x 6 per run, as the records'
   // grids): the diagnosis's null experiment replaces the measurement by a surrogate.
