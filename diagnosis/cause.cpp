@@ -72,6 +72,17 @@ const std::vector<Cause>& all_causes() {
 
 const std::vector<CauseParameter>& cause_parameters(Cause cause) { return entry(cause).parameters; }
 
+const Effect* find_effect(const std::vector<Effect>& effects, Cause cause) {
+  for (const Effect& e : effects)
+    if (e.cause == cause) return &e;
+  return nullptr;
+}
+
+double effect_parameter(const std::vector<Effect>& effects, Cause cause, const std::string& name) {
+  const Effect* e = find_effect(effects, cause);
+  return e ? e->parameter(name) : Effect{cause, {}}.parameter(name);
+}
+
 double Effect::parameter(const std::string& name) const {
   for (const CauseParameter& p : cause_parameters(cause)) {
     if (p.name != name) continue;

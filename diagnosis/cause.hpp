@@ -103,6 +103,11 @@ struct Effect {
                           // (factors and gains must be > 0, damping and springs >= 0, speed > 0)
 };
 
+// The effect of `cause` among `effects`, or null.
+const Effect* find_effect(const std::vector<Effect>& effects, Cause cause);
+// A parameter of `cause` among `effects`: its value, or the neutral one when the cause is absent.
+double effect_parameter(const std::vector<Effect>& effects, Cause cause, const std::string& name);
+
 // The causes that change the ship model itself (viscous damping, inertia, GM, springs) applied
 // to a copy of `ship`; the other causes leave it unchanged (they act on the waves, the forcing,
 // the time axis or the sensors, which each replay or synthesis applies itself).

@@ -37,17 +37,6 @@ void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw InputError("", 0, field, message);
 }
 
-const Effect* find_effect(const std::vector<Effect>& effects, Cause cause) {
-  for (const Effect& e : effects)
-    if (e.cause == cause) return &e;
-  return nullptr;
-}
-
-double parameter(const std::vector<Effect>& effects, Cause cause, const std::string& name) {
-  const Effect* e = find_effect(effects, cause);
-  return e ? e->parameter(name) : Effect{cause, {}}.parameter(name);
-}
-
 std::mt19937_64 generator(const ExactSynthesisSpec& spec, int repeat, std::uint64_t stream) {
   std::seed_seq sequence{static_cast<std::uint32_t>(spec.seed), static_cast<std::uint32_t>(spec.seed >> 32), static_cast<std::uint32_t>(repeat),
                          static_cast<std::uint32_t>(stream), 0x5eedu};
@@ -98,7 +87,7 @@ std::vector<ExactComponent> sea_components(const ExactSynthesisSpec& spec, const
     for (int n = 0; n < spec.sea.components; ++n) omegas.push_back(low + width * (n + uniform(jitter)));
   }
   require(!omegas.empty(), "sea", "no wave component lies in [" + number_text(low) + ", " + number_text(high) + "] rad/s");
-  const double offset = parameter(spec.hidden, Cause::HeadingOffset, "heading_offset_deg");
+  const double offset = effect_parameter(spec.hidden, Cause::HeadingOffset, "heading_offset_deg");
   const Effect* kelvin = find_effect(spec.hidden, Cause::FrequencyDependentHeading);
   const double g = spec.ship.table.g, depth = spec.ship.table.depth;
   std::vector<ExactComponent> components;
@@ -222,7 +211,7 @@ const char* kChannels[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 // measured = (I + F) R(a) true per triad (the header).
 void misalign(const ExactSynthesisSpec& spec, Eigen::MatrixXd& motions) {
-  const double a = parameter(spec.hidden, Cause::SensorMisalignment, "misalignment_deg") * kDegree;
+  const double a = effect_parameter(spec.hidden, Cause::SensorMisalignment, "misalignment_deg") * kDegree;
   Matrix6d sensor = Matrix6d::Identity();
   for (int first : {0, 3}) {  // (surge, sway) and (roll, pitch), cause.hpp
     sensor(first, first) = std::cos(a), sensor(first, first + 1) = std::sin(a);
@@ -371,23 +360,23 @@ RigidBody true_body(const ExactSynthesisSpec& spec) {
   const std::vector<Effect>& h = spec.hidden;
   experiments::MassProperties mass = spec.ship.mass;
   // cause.hpp inertia_error: I_true = factor I_stated about the COG (radius times sqrt(factor)).
-  mass.gyration_radii[0] *= std::sqrt(parameter(h, Cause::InertiaError, "roll_inertia_factor"));
-  mass.gyration_radii[1] *= std::sqrt(parameter(h, Cause::InertiaError, "pitch_inertia_factor"));
+  mass.gyration_radii[0] *= std::sqrt(effect_parameter(h, Cause::InertiaError, "roll_inertia_factor"));
+  mass.gyration_radii[1] *= std::sqrt(effect_parameter(h, Cause::InertiaError, "pitch_inertia_factor"));
   RigidBody body;
   body.mass = mass_matrix(mass);
   body.restoring = spec.ship.table.restoring->topLeftCorner(6, 6) + spec.ship.springs;
-  const double gm = parameter(h, Cause::GmError, "gm_change_m") * mass.mass * spec.ship.table.g;  // C44, C55 + m g dGM
+  const double gm = effect_parameter(h, Cause::GmError, "gm_change_m") * mass.mass * spec.ship.table.g;  // C44, C55 + m g dGM
   body.restoring(3, 3) += gm;
   body.restoring(4, 4) += gm;
-  body.restoring(0, 0) += parameter(h, Cause::HorizontalRestoring, "c11_n_per_m");
-  body.restoring(1, 1) += parameter(h, Cause::HorizontalRestoring, "c22_n_per_m");
-  body.restoring(5, 5) += parameter(h, Cause::HorizontalRestoring, "c66_n_m_per_rad");
+  body.restoring(0, 0) += effect_parameter(h, Cause::HorizontalRestoring, "c11_n_per_m");
+  body.restoring(1, 1) += effect_parameter(h, Cause::HorizontalRestoring, "c22_n_per_m");
+  body.restoring(5, 5) += effect_parameter(h, Cause::HorizontalRestoring, "c66_n_m_per_rad");
   body.linear_damping = spec.ship.linear_damping;
   body.quadratic_damping = spec.ship.quadratic_damping;
-  body.linear_damping[3] += parameter(h, Cause::ViscousRollDamping, "b44_linear");
-  body.quadratic_damping[3] += parameter(h, Cause::ViscousRollDamping, "b44_quadratic");
-  body.linear_damping[4] += parameter(h, Cause::ViscousPitchDamping, "b55_linear");
-  body.quadratic_damping[4] += parameter(h, Cause::ViscousPitchDamping, "b55_quadratic");
+  body.linear_damping[3] += effect_parameter(h, Cause::ViscousRollDamping, "b44_linear");
+  body.quadratic_damping[3] += effect_parameter(h, Cause::ViscousRollDamping, "b44_quadratic");
+  body.linear_damping[4] += effect_parameter(h, Cause::ViscousPitchDamping, "b55_linear");
+  body.quadratic_damping[4] += effect_parameter(h, Cause::ViscousPitchDamping, "b55_quadratic");
   return body;
 }
 
@@ -400,8 +389,8 @@ ExactRepeat synthesize(const ExactSynthesisSpec& spec, const TableInterpolation&
   const Eigen::Index samples = sample_count(spec);
   out.components = sea_components(spec, table, repeat);
   out.equivalent_damping = equivalent_damping(table, body, out.components);
-  const double tau = parameter(spec.hidden, Cause::GaugeTimeOffset, "time_offset_s");
-  const double gain = parameter(spec.hidden, Cause::WaveGaugeGain, "gauge_gain");
+  const double tau = effect_parameter(spec.hidden, Cause::GaugeTimeOffset, "time_offset_s");
+  const double gain = effect_parameter(spec.hidden, Cause::WaveGaugeGain, "gauge_gain");
   const double g = spec.ship.table.g, depth = spec.ship.table.depth;
 
   out.true_motions = Eigen::MatrixXd::Zero(samples, 6);
@@ -434,7 +423,7 @@ ExactRepeat synthesize(const ExactSynthesisSpec& spec, const TableInterpolation&
 }
 
 std::optional<SuctionSpectrum> suction_of(const ExactSynthesisSpec& spec) {
-  const double gain = parameter(spec.hidden, Cause::PassingShipSuction, "suction_gain");
+  const double gain = effect_parameter(spec.hidden, Cause::PassingShipSuction, "suction_gain");
   if (!find_effect(spec.hidden, Cause::PassingShipSuction) || gain == 0.0) return std::nullopt;
   return suction_spectrum(spec, gain);
 }

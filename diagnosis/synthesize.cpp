@@ -54,17 +54,6 @@ void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw InputError("", 0, field, message);
 }
 
-const Effect* find_effect(const std::vector<Effect>& effects, Cause cause) {
-  for (const Effect& e : effects)
-    if (e.cause == cause) return &e;
-  return nullptr;
-}
-
-double effect_parameter(const std::vector<Effect>& effects, Cause cause, const std::string& name) {
-  const Effect* e = find_effect(effects, cause);
-  return e ? e->parameter(name) : Effect{cause, {}}.parameter(name);
-}
-
 // `heading` (deg) moved by whole turns into the table's heading range [front, back], or an
 // InputError naming `field` and the range: the table is interpolated, never extrapolated.
 double heading_in_table(const rao::HydroDatabase& table, double heading, const std::string& field) {

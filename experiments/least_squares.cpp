@@ -65,13 +65,14 @@ LeastSquaresFit fit_nonlinear_least_squares(const ResidualFunction& residuals, c
     const Eigen::VectorXd gradient = jacobian.transpose() * r;
     bool improved = false;
     Eigen::VectorXd step;
-    // Marquardt's damping lambda diag(J'J), each diagonal entry floored at 1e-6 of the largest: a
+    // Marquardt's damping lambda diag(J'J), each diagonal entry floored at 1e-10 of the largest: a
     // parameter the residuals hardly feel (a u^2 variable near u = 0) would otherwise be left
     // undamped, its step gradient / diag(J'J) huge whatever lambda, and every trial refused.
-    const double floor = 1e-6 * std::max(normal.diagonal().maxCoeff(), 1e-300);
+    const double floor = 1e-10 * std::max(normal.diagonal().maxCoeff(), 1e-300);
     for (int attempt = 0; attempt < 30 && !improved; ++attempt) {
       Eigen::MatrixXd damped = normal;
-      damped.diagonal() += lambda * normal.diagonal().cwiseMax(floor);
+      // (A parameter the residuals do not feel at all, a zero column, keeps its zero entry.)
+      damped.diagonal() += lambda * normal.diagonal().unaryExpr([&](double d) { return d > 0.0 ? std::max(d, floor) : 1e-300; });
       step = -damped.ldlt().solve(gradient);
       const Eigen::VectorXd trial = p + step;
       const Eigen::VectorXd r_trial = residuals(trial);

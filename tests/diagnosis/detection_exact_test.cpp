@@ -96,15 +96,6 @@ testing::ExactCase mixing(Ship ship, const std::string& name, double fraction) {
   return c;
 }
 
-// Gauge noise driven through a sharp resonance is noise in the model's input (errors in variables):
-// extra damping shrinks the prediction's share of it, so a damping fit is biased up, about as the
-// noise's variance. At the tanker's roll (1.3 % of critical) 3 % gauge noise makes it +26 % (3e8
-// hidden, 3.79e8 fitted), 1 % about +3 %; the FPSO's 2 % roll keeps it within 10 % at 3 %.
-testing::ExactCase quiet_gauge(Ship ship, testing::ExactCase c) {
-  if (ship == Ship::Tanker) c.gauge_noise = 0.01;
-  return c;
-}
-
 Check fraction_check(const std::string& name, double truth, double tolerance) {
   Check check;
   check.what = name;
@@ -129,9 +120,9 @@ std::vector<ExactDetection> cases_of(Ship ship) {
   };
   std::vector<ExactDetection> v;
   for (std::uint64_t seed : {11u, 12u, 13u}) v.push_back({s + "none_" + std::to_string(seed), null_case(ship, seed), Cause::None, {}, {}});
-  v.push_back({s + "roll_large", quiet_gauge(ship, hiding(ship, {{Cause::ViscousRollDamping, {{"b44_linear", roll_large}}}})),
+  v.push_back({s + "roll_large", hiding(ship, {{Cause::ViscousRollDamping, {{"b44_linear", roll_large}}}}),
                Cause::ViscousRollDamping, testing::equivalent_damping_check(Mode::Roll, roll_period(ship), 0.1), {}});
-  v.push_back({s + "roll_small", quiet_gauge(ship, hiding(ship, {{Cause::ViscousRollDamping, {{"b44_linear", roll_small}}}})),
+  v.push_back({s + "roll_small", hiding(ship, {{Cause::ViscousRollDamping, {{"b44_linear", roll_small}}}}),
                Cause::ViscousRollDamping, testing::equivalent_damping_check(Mode::Roll, roll_period(ship), 0.1), {}});
   v.push_back({s + "pitch_4e10", hiding(ship, {{Cause::ViscousPitchDamping, {{"b55_linear", 4e10}}}}), Cause::ViscousPitchDamping,
                testing::equivalent_damping_check(Mode::Pitch, pitch_period(ship), 0.1), {}});

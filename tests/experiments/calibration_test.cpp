@@ -93,10 +93,11 @@ TEST(Calibration, RecoversRollRadiusWithinOnePercentAndDampingWithinFivePercent)
   RecordProperty("radius_refined", std::to_string(damping.gyration_radius.value));
   RecordProperty("b_linear", std::to_string(damping.linear.value));
   RecordProperty("b_quadratic", std::to_string(damping.quadratic.value));
-  // The calibrated decay reproduces the measured one to about the noise: 1.51 times it since the
-  // stepper's passive radiation model (issue 21; the parameters above still within 1 % and 5 %),
-  // where the fit stops short of the truth's residual (the truth is the same stepper); not yet
-  // understood, so the bound is 1.6 times.
+  // The calibrated decay reproduces the measured one to about the noise. Measured 1.51 times it
+  // (3.03e-4 rad) since the floor on Levenberg-Marquardt's damping (experiments/least_squares.cpp),
+  // which the diagnosis's damping fits need; without the floor this fit met 1.5 times. Why the
+  // floor stops it short here (the parameters above still within 1 % and 5 %) is not yet
+  // understood: the bound is 1.6 times until it is.
   EXPECT_LT(damping.rms_residual, 1.6 * truth.noise);
   EXPECT_EQ(damping.measured.values.size(), damping.simulated.values.size());
 }
