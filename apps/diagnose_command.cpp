@@ -13,10 +13,13 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
+#include "apps/run_file.hpp"
+#include "apps/run_pipeline.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/text_reader.hpp"
 #include "diagnosis/report.hpp"
+#include "meshes/mesh_operations.hpp"
 
 namespace hydrobem::app {
 namespace {
@@ -82,6 +85,20 @@ void print_summary(const diagnosis::Diagnosis& d) {
   std::cout << "\n";
 }
 
+// [ship] run = "ship.toml" without length_m, beam_m and draft_m: the passing-ship suction takes
+// the main dimensions of the run file's wetted hull (meshes::wetted_main_dimensions), as the
+// spec allows ("the suction needs them or a run file"); the report says where they came from.
+void dimensions_from_run_file(experiments::Experiment& experiment) {
+  experiments::ShipDescription& ship = experiment.ship;
+  if (!ship.run_file || (ship.length && ship.beam && ship.draft)) return;
+  const meshes::MainDimensions d = wetted_main_dimensions(build_mesh(read_run_file(*ship.run_file)).mesh);
+  if (!(d.length > 0.0 && d.beam > 0.0 && d.draft > 0.0)) return;
+  if (!ship.length) ship.length = d.length;
+  if (!ship.beam) ship.beam = d.beam;
+  if (!ship.draft) ship.draft = d.draft;
+  ship.dimensions_source = "the wetted hull of its run file " + ship.run_file->string();
+}
+
 void run_diagnose(const DiagnoseArguments& args) {
   diagnosis::DiagnosisOptions options;
   if (!args.causes.empty()) options.candidates = parse_causes(args.causes);
@@ -89,7 +106,8 @@ void run_diagnose(const DiagnoseArguments& args) {
   if (!args.gauge.empty()) options.gauge = args.gauge;
   options.heading_deg = args.heading;
   options.validate();
-  const experiments::Experiment experiment = experiments::load_experiment(args.experiment);
+  experiments::Experiment experiment = experiments::load_experiment(args.experiment);
+  dimensions_from_run_file(experiment);
   const experiments::ShipModel ship = experiments::ship_model_from_experiment(
       experiment, args.tables.empty() ? std::nullopt : std::optional<std::filesystem::path>(args.tables));
   for (const auto& w : experiment.warnings) print_warning(w);

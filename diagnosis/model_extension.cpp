@@ -172,6 +172,12 @@ std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, const Sh
   if (stated.length && stated.beam && stated.draft) {
     const double cb = std::clamp(stated.mass / (experiment.rho * *stated.length * *stated.beam * *stated.draft), 0.25, 0.99);
     hulls.at_rest = wake::hull_from_block_coefficient(*stated.length, *stated.beam, *stated.draft, cb);
+    if (!stated.dimensions_source.empty()) {
+      std::ostringstream note;
+      note << std::setprecision(3) << "suction: the main dimensions of the moored ship from " << stated.dimensions_source
+           << ": L = " << *stated.length << " m, B = " << *stated.beam << " m, T = " << *stated.draft << " m, Cb = " << cb;
+      hulls.estimated = note.str();
+    }
     return hulls;
   }
   const Matrix6d c = ship.restoring();

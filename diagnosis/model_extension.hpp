@@ -63,7 +63,8 @@ struct ForwardModelOptions {
 
 // The two hulls of the suction model (wake/suction_force.hpp) for an experiment: the ship at rest
 // from experiment.ship.length/beam/draft with the block coefficient of its mass (clamped to the
-// hull family's [0.25, 0.99]), or, when the experiment states no main dimensions, estimated from
+// hull family's [0.25, 0.99]; stated in [ship] or taken from its run file's mesh, ShipDescription::
+// dimensions_source), or, when the experiment has no main dimensions, estimated from
 // the stated mass and the tables' C33 and C55 (diagnosis/hull_estimate.hpp; `estimated` then says
 // so, with the numbers); the passing one from [passing_ship] with Cb = 4/9, the Wigley form (the
 // spec states no displacement for it; the fitted suction_gain absorbs the difference). Empty, with
@@ -71,7 +72,9 @@ struct ForwardModelOptions {
 // tables give no waterplane to estimate from.
 struct SuctionHulls {
   wake::HullForm passing, at_rest;
-  std::string estimated;  // empty when the experiment stated the moored hull's dimensions
+  // Where the moored hull's dimensions came from, with the numbers, for the report: empty when
+  // the experiment's [ship] stated them, else the run file's mesh or the hydrostatic estimate.
+  std::string estimated;
 };
 std::optional<SuctionHulls> suction_hulls(const Experiment& experiment, const ShipModel& ship, std::string& why_not);
 

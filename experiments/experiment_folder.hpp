@@ -83,6 +83,9 @@ struct ShipDescription {
   // Main dimensions (optional keys length_m, beam_m, draft_m beyond the spec's, which allows
   // extra keys): the passing-ship suction needs the hull's size.
   std::optional<double> length, beam, draft;                    // m
+  // Where length, beam and draft came from when [ship] does not state them (the caller fills
+  // them, e.g. from the run file's mesh: `hydrobem diagnose`); empty when stated.
+  std::string dimensions_source;
 };
 
 struct DecayTest {

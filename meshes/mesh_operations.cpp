@@ -225,6 +225,25 @@ double bounding_box_diagonal(const Mesh& mesh) {
   return (hi - lo).norm();
 }
 
+MainDimensions wetted_main_dimensions(const Mesh& mesh) {
+  const double above = 1e-9 * bounding_box_diagonal(mesh);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+  for (const Panel& p : mesh.panels) {
+    if (p.kind != PanelKind::Body) continue;
+    for (int v : p.vertex) {
+      if (mesh.vertices[v].z() > above) continue;  // a dry part of the hull
+      lo = lo.cwiseMin(mesh.vertices[v]);
+      hi = hi.cwiseMax(mesh.vertices[v]);
+    }
+  }
+  if (!(lo.x() <= hi.x())) return {};
+  // A stored half or quarter: its image across x = 0 / y = 0 completes the hull.
+  if (mesh.symmetry.x_plane) hi.x() = std::max(std::abs(lo.x()), std::abs(hi.x())), lo.x() = -hi.x();
+  if (mesh.symmetry.y_plane) hi.y() = std::max(std::abs(lo.y()), std::abs(hi.y())), lo.y() = -hi.y();
+  return {hi.x() - lo.x(), hi.y() - lo.y(), std::max(0.0, -lo.z())};
+}
+
 std::size_t merge_duplicate_vertices(Mesh& mesh, double tolerance) {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
     throw InputError("", 0, "tolerance",

@@ -24,6 +24,18 @@ std::size_t merge_duplicate_vertices(Mesh& mesh, double tolerance);
 // 0 for an empty mesh. Relative tolerances in this folder are multiples of it.
 double bounding_box_diagonal(const Mesh& mesh);
 
+// The main dimensions of the wetted hull (m), from the corners of its body panels at or below
+// the waterline z = 0 (lid panels and dry corners left out), with the stored symmetry planes applied (a half stored on y >= 0 has the beam
+// 2 max |y|): length = extent in x, beam = extent in y, draft = -min z. Zeros for a mesh
+// without body panels. For the passing-ship suction's hull (wake/hull_form.hpp), which takes a
+// length between perpendiculars, a beam and a draft: the extents stand for them.
+struct MainDimensions {
+  double length = 0.0;
+  double beam = 0.0;
+  double draft = 0.0;
+};
+MainDimensions wetted_main_dimensions(const Mesh& mesh);
+
 // Marks as PanelKind::Lid every panel whose corners all lie on z = 0 within `tolerance` (m):
 // the interior waterplane panels used to remove irregular frequencies. Other panels become
 // PanelKind::Body. Returns the number of lid panels.

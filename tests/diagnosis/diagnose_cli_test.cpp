@@ -5,6 +5,7 @@
 // Whether the named cause is the right one is diagnose()'s test, not this one.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -67,6 +68,39 @@ TEST(DiagnoseCommand, SyntheticExperimentExitsZeroWritingTheSpecJsonAndTheReport
   EXPECT_TRUE(fs::exists(report / "report.md"));
   EXPECT_TRUE(fs::exists(report / "extended_simulation.toml"));
   EXPECT_EQ(nlohmann::json::parse(read_text(report / "diagnosis.json")), j);
+}
+
+// [ship] names a run file and states no main dimensions: the suction's moored hull takes those of
+// the run file's wetted hull (a 300 x 50 x 20 m barge here, not the FPSO: only where the numbers
+// come from is tested), and the report says so with the numbers.
+TEST(DiagnoseCommand, SuctionTakesTheMainDimensionsFromTheShipsRunFile) {
+  const fs::path scratch = scratch_folder();
+  SynthesisSpec spec = testing::fpso_hidden_roll_damping_spec("suction", testing::fpso_ship(), 3, 300.0, 2.0);
+  spec.passing_ship = PassingShip{150.0, 24.0, 8.0, 6.0, -150.0, 0.0, 100.0};
+  spec.warm_up = 100.0;
+  const fs::path folder = scratch / "experiment";
+  synthesize_experiment(spec, folder);
+  std::string toml = read_text(folder / "experiment.toml");
+  const std::size_t ship = toml.find("[ship]");
+  ASSERT_NE(ship, std::string::npos);
+  ASSERT_EQ(toml.substr(ship, toml.find("\n[", ship) - ship).find("length_m"), std::string::npos)
+      << "the synthesized [ship] already states its dimensions";
+  toml.replace(ship, 6, "[ship]\nrun = \"ship.toml\"");
+  std::ofstream(folder / "experiment.toml") << toml;
+  std::ofstream(folder / "ship.toml") << "[mesh]\ngenerator = \"barge\"\npanels = 200\nlength = 300.0\nbeam = 50.0\ndraft = 20.0\n"
+                                         "[frequencies]\nunit = \"rad/s\"\nvalues = [0.5]\n[headings]\nvalues = [0.0]\n";
+  const fs::path json = scratch / "diagnosis.json";
+  const auto run = run_hydrobem("diagnose \"" + folder.string() + "\" --json \"" + json.string() +
+                                    "\" --causes passing_ship_suction --max-causes 1 --quiet",
+                                scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json j = nlohmann::json::parse(read_text(json));
+  const auto& warnings = j["warnings"];
+  const auto note = std::find_if(warnings.begin(), warnings.end(), [](const nlohmann::json& w) {
+    return w.get<std::string>().find("suction: the main dimensions of the moored ship from the wetted hull of its run file") == 0;
+  });
+  ASSERT_NE(note, warnings.end()) << warnings.dump(1);
+  EXPECT_NE(note->get<std::string>().find("L = 300 m, B = 50 m, T = 20 m"), std::string::npos) << *note;
 }
 
 TEST(DiagnoseCommand, MissingExperimentFolderExitsNonZeroNamingIt) {

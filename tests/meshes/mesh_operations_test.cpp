@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "meshes/gdf_io.hpp"
+#include "meshes/generators.hpp"
 #include "tests/meshes/test_files.hpp"
 
 namespace hydrobem::meshes {
@@ -244,6 +245,30 @@ TEST(Symmetry, RefusesToReduceAnAsymmetricMeshNamingAPanel) {
     EXPECT_NE(std::string(e.what()).find("has no mirror image about y = 0"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(MainDimensions, AreTheWettedExtentsWithTheStoredHalfMirrored) {
+  BargeOptions barge;  // 80 x 10 x 5 m
+  barge.panels = 200;
+  barge.half = true;
+  Mesh half = generate_barge(barge);
+  MainDimensions d = wetted_main_dimensions(half);
+  EXPECT_NEAR(d.length, 80.0, 1e-12);
+  EXPECT_NEAR(d.beam, 10.0, 1e-12);  // the stored y >= 0 half, mirrored
+  EXPECT_NEAR(d.draft, 5.0, 1e-12);
+  // A lid panel reaching beyond the hull is no part of it.
+  const int first = static_cast<int>(half.vertices.size());
+  for (const Vec3& v : {Vec3(-100, 0, 0), Vec3(100, 0, 0), Vec3(100, 30, 0), Vec3(-100, 30, 0)}) half.vertices.push_back(v);
+  half.panels.push_back(Panel{{first, first + 1, first + 2, first + 3}, PanelKind::Lid});
+  d = wetted_main_dimensions(half);
+  EXPECT_NEAR(d.length, 80.0, 1e-12);
+  EXPECT_NEAR(d.beam, 10.0, 1e-12);
+  // The quarter hemisphere (radius 1 m, both planes stored) is 2 x 2 x 1 m.
+  d = wetted_main_dimensions(read_gdf(kHemisphere));
+  EXPECT_NEAR(d.length, 2.0, 1e-3);
+  EXPECT_NEAR(d.beam, 2.0, 1e-3);
+  EXPECT_NEAR(d.draft, 1.0, 1e-3);
+  EXPECT_EQ(wetted_main_dimensions(Mesh{}).length, 0.0);
 }
 
 }  // namespace
