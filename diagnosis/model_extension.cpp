@@ -12,6 +12,7 @@
 #include "core/dispersion.hpp"
 #include "core/error.hpp"
 #include "diagnosis/hull_estimate.hpp"
+#include "experiments/equivalent_linearisation.hpp"
 #include "experiments/replay_workflow.hpp"
 #include "experiments/wave_band.hpp"
 #include "wake/passing_track.hpp"
@@ -126,6 +127,10 @@ SmallVector solve_small(const SmallMatrix& a, const SmallVector& b) {
 // least lag beyond which that part holds less than kAcausalEnergy of h_j's energy. The last tau
 // samples of a record miss the waves after it, so the misfit leaves them out.
 constexpr double kAcausalEnergy = 1e-3;
+
+// The least share of the suction's sway force energy, in the best repeat, inside the scored part
+// of the records for the cause to be tried.
+constexpr double kLeastScoredSuction = 0.1;
 
 Eigen::Index acausal_span(const std::vector<ComplexVector>& transfer, Eigen::Index length, const std::vector<Mode>& modes) {
   Eigen::Index span = 0;
@@ -304,6 +309,8 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
   }
 
   std::string hulls_why_not;
+  double scored_suction = 0.0;  // the largest share of a run's sway suction energy the misfit scores
+  std::vector<std::shared_ptr<PreparedRun>> editable;  // runs_, before they are final
   const std::optional<SuctionHulls> hulls = suction_hulls(experiment, ship, hulls_why_not);
   if (hulls && !hulls->estimated.empty()) notes_.push_back(hulls->estimated);
   for (std::size_t r = 0; r < experiment.runs.size(); ++r) {
@@ -348,9 +355,24 @@ ForwardModel::ForwardModel(const ShipModel& ship, const Experiment& experiment, 
       }
     }
     runs_.push_back(prepared);
+    editable.push_back(prepared);
     skip_.push_back(std::min<Eigen::Index>(static_cast<Eigen::Index>(std::ceil(options.misfit.skip_start / gauge.step - 1e-9)),
                                            prepared->samples - 4));
     skip_end_.push_back(std::min<Eigen::Index>(end_skip, prepared->samples - skip_.back() - 4));
+    if (force) {
+      const Eigen::VectorXd sway = force->col(1);
+      const double total = sway.squaredNorm();
+      scored_suction = std::max(scored_suction, total > 0.0 ? sway.segment(skip_.back(), prepared->samples - skip_.back() - skip_end_.back()).squaredNorm() / total : 0.0);
+    }
+  }
+  // A pass whose sway pulse falls where the misfit does not look (the start-up skipped, the
+  // acausal end) cannot be judged: the suction is not applicable, and the report says why.
+  if (!editable.empty() && !editable.front()->suction.empty() && scored_suction < kLeastScoredSuction) {
+    std::ostringstream why;
+    why << std::setprecision(3) << "the passing ship's suction pulse (abeam at t = " << experiment.passing_ship->abeam_time.value_or(0.0)
+        << " s) lies outside the part of the records the misfit scores (from t = " << options.misfit.skip_start
+        << " s, after the stated model's start from rest): " << 100.0 * scored_suction << " % of its sway force there at most";
+    for (const std::shared_ptr<PreparedRun>& run : editable) run->suction.clear(), run->suction_why_not = why.str();
   }
   std::vector<Eigen::MatrixXd> measured;
   for (const Run& run : experiment.runs) {
@@ -510,6 +532,7 @@ std::vector<Vector6cd> ForwardModel::responses(const Grid& grid, Eigen::Index sa
     }
 
   Vector6d equivalent = Vector6d::Zero();
+  experiments::EquivalentDampingIteration iteration_step(options_.relaxation);
   const int iterations = change.linearise ? options_.replay.max_iterations : 1;
   for (int iteration = 0; iteration < iterations; ++iteration) {
     Vector6d velocity_square_sum = Vector6d::Zero();
@@ -542,9 +565,7 @@ std::vector<Vector6cd> ForwardModel::responses(const Grid& grid, Eigen::Index sa
     const Vector6d sigma = (velocity_square_sum / static_cast<double>(samples)).cwiseSqrt();
     const Vector6d next = std::sqrt(8.0 / kPi) * sigma.cwiseProduct(change.quadratic);
     const double step = (next - equivalent).cwiseAbs().maxCoeff() / std::max(next.cwiseAbs().maxCoeff(), 1e-300);
-    const double r = options_.relaxation;
-    for (int j = 0; j < 6; ++j)
-      equivalent[j] = r < 1.0 && equivalent[j] > 0.0 && next[j] > 0.0 ? std::pow(equivalent[j], 1.0 - r) * std::pow(next[j], r) : next[j];
+    equivalent = iteration_step.next(equivalent, next);
     if (step < options_.replay.tolerance) break;
     if (iteration + 1 == iterations && warnings)
       warnings->push_back("the equivalent linearisation of the quadratic damping did not converge in " +

@@ -54,9 +54,10 @@ struct ForwardModelOptions {
   // The bins that force the model: replay.wave_band_factor's wave band of each gauge record
   // (experiments/replay.hpp), up to the table's last frequency; outside it the gauge carries only
   // noise, and noise must drive nothing.
-  // The linearisation's fixed-point step: B_eq <- B_eq^(1-r) B_next^r per mode. 1 is the plain
-  // iteration of replay_frequency_domain; near resonance sigma_v ~ 1 / B_eq makes it crawl, and
-  // r = 0.5 (the geometric mean) lands there in one step.
+  // The linearisation's relaxed step: B_eq <- B_eq^(1-r) B_next^r per mode until the secant
+  // takes over (experiments/equivalent_linearisation.hpp). 1 is replay_frequency_domain's; near
+  // resonance sigma_v ~ 1 / B_eq makes it oscillate, and r = 0.5 (the geometric mean) lands there
+  // in one step.
   double relaxation = 1.0;
   void validate() const;
 };

@@ -7,6 +7,7 @@
 
 #include "core/dispersion.hpp"
 #include "core/error.hpp"
+#include "experiments/equivalent_linearisation.hpp"
 #include "experiments/spectral.hpp"
 #include "experiments/wave_band.hpp"
 
@@ -118,6 +119,7 @@ ReplayResult replay_frequency_domain(const ShipModel& ship, const GaugeRecord& g
 
   std::vector<Vector6cd> response(static_cast<std::size_t>(bins), Vector6cd::Zero());
   Vector6d equivalent = Vector6d::Zero();
+  EquivalentDampingIteration iteration_step;  // experiments/equivalent_linearisation.hpp
   const bool quadratic = options.linearise_quadratic && ship.damping.quadratic.cwiseAbs().maxCoeff() > 0.0;
   ReplayResult result;
   result.step = gauge.step;
@@ -137,7 +139,7 @@ ReplayResult replay_frequency_domain(const ShipModel& ship, const GaugeRecord& g
     const Vector6d sigma = (velocity_square_sum / static_cast<double>(n)).cwiseSqrt();
     const Vector6d next = std::sqrt(8.0 / kPi) * sigma.cwiseProduct(ship.damping.quadratic);
     const double change = (next - equivalent).cwiseAbs().maxCoeff() / std::max(next.cwiseAbs().maxCoeff(), 1e-300);
-    equivalent = next;
+    equivalent = iteration_step.next(equivalent, next);
     if (change < options.tolerance) break;
     if (iteration + 1 == options.max_iterations)
       result.warnings.push_back("the equivalent linearisation of the quadratic damping did not converge in " +

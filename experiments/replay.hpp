@@ -20,7 +20,8 @@
 //   Exact for a linear model; the quadratic
 //   damping enters, when `linearise_quadratic`, as the stochastic equivalent linear damping
 //   B_eq = sqrt(8/pi) sigma_v B_2 (Borgman 1969; e.g. Journee & Massie 2001, sec. 6.3.2), with
-//   sigma_v the replayed velocity's standard deviation, iterated to a fixed point.
+//   sigma_v the replayed velocity's standard deviation, iterated to a fixed point
+//   (experiments/equivalent_linearisation.hpp).
 // The DC bin and bins above the table's last frequency are set to zero; the record's mean is
 // removed (a gauge's offset is not a wave). The frequency-domain replay is forced only within the
 // gauge's wave band (experiments/wave_band.hpp: where its spectrum stands `wave_band_factor`

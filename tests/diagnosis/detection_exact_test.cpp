@@ -15,6 +15,7 @@
 // linear damping; for a turned sensor frame, the angle its fitted channel fractions hold) within
 // the tolerance stated per case: 10 % of the hidden value where the issue's "within 10 %" is
 // meaningful, an absolute one for offsets whose size is the test's choice.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -105,6 +106,12 @@ Check fraction_check(const std::string& name, double truth, double tolerance) {
   return check;
 }
 
+// The tanker's repeats are scored from t = 4 x 155 s = 620 s (its roll's start-up from rest,
+// diagnosis.hpp): its passing ship passes abeam at 1100 s, inside the scored part. Abeam at the
+// FPSO's 300 s, the pulse would lie in the skipped start: the suction is then not applicable
+// (PassBeforeTheScoredPartMakesTheSuctionNotApplicable below), not missed.
+constexpr double kTankerAbeamTime = 1100.0;
+
 // Natural roll periods (the equivalent damping's sigma_v): FPSO 13.1 s, tanker 12.7 s.
 double roll_period(Ship ship) { return ship == Ship::Fpso ? 13.1 : 12.7; }
 // Natural pitch periods: FPSO 9.8 s, tanker 9.4 s.
@@ -138,10 +145,10 @@ std::vector<ExactDetection> cases_of(Ship ship) {
   // whatever the speed: the speed is then not identifiable. 14 m/s turns the components above 0.7 rad/s.)
   v.push_back({s + "kelvin_14", hiding(ship, {{Cause::FrequencyDependentHeading, {{"speed_m_s", 14.0}}}}), Cause::FrequencyDependentHeading,
                testing::relative_parameter_check("speed_m_s", 0.1), {}});
-  if (fpso) {  // the tanker's: known misses below
-    v.push_back({s + "suction_1", hiding(ship, {{Cause::PassingShipSuction, {{"suction_gain", 1.0}}}}), Cause::PassingShipSuction,
-                 testing::relative_parameter_check("suction_gain", 0.3), {}});
-    v.push_back({s + "suction_2", hiding(ship, {{Cause::PassingShipSuction, {{"suction_gain", 2.0}}}}), Cause::PassingShipSuction,
+  for (double gain : {1.0, 2.0}) {
+    testing::ExactCase c = hiding(ship, {{Cause::PassingShipSuction, {{"suction_gain", gain}}}});
+    if (!fpso) c.passing_abeam_time = kTankerAbeamTime;
+    v.push_back({s + "suction_" + std::to_string(static_cast<int>(gain)), c, Cause::PassingShipSuction,
                  testing::relative_parameter_check("suction_gain", 0.3), {}});
   }
   v.push_back({s + "time_1", hiding(ship, {{Cause::GaugeTimeOffset, {{"time_offset_s", 1.0}}}}), Cause::GaugeTimeOffset,
@@ -178,9 +185,7 @@ std::vector<ExactDetection> cases_of(Ship ship) {
 // The cases the diagnosis still misses (issue 16 stays open on them; docs/diagnosis.md sec. 5),
 // disabled so that the suite passes and kept so that `--gtest_also_run_disabled_tests` shows where
 // it stands: softer mooring springs (sway natural frequency 0.23 rad/s, below the waves' peak:
-// fitted 5.8e6 for 8e6 on the tanker, not significant on the FPSO, which names a gauge gain), and
-// the tanker's suction even in 0.5 m waves (held-out gain 0.0 %: the exact synthesizer's
-// slender-body pulse on this hull moves it less than the motion sensors' noise).
+// fitted 5.8e6 for 8e6 on the tanker, not significant on the FPSO, which names a gauge gain).
 std::vector<ExactDetection> known_misses() {
   auto springs = [](double c) {
     return Effect{Cause::HorizontalRestoring, {{"c11_n_per_m", c}, {"c22_n_per_m", c}, {"c66_n_m_per_rad", c * 54.0 * 54.0}}};
@@ -189,13 +194,34 @@ std::vector<ExactDetection> known_misses() {
   for (Ship ship : {Ship::Fpso, Ship::Tanker})
     v.push_back({testing::to_string(ship) + "_springs_8e6", hiding(ship, {springs(8e6)}), Cause::HorizontalRestoring,
                  testing::relative_parameter_check("c22_n_per_m", 0.1), {}});
-  for (double gain : {1.0, 2.0}) {
-    testing::ExactCase c = hiding(Ship::Tanker, {{Cause::PassingShipSuction, {{"suction_gain", gain}}}});
-    c.sea.significant_height = 0.5;
-    v.push_back({"tanker_suction_" + std::to_string(static_cast<int>(gain)), c, Cause::PassingShipSuction,
-                 testing::relative_parameter_check("suction_gain", 0.3), {}});
-  }
   return v;
+}
+
+// A pass abeam inside the start-up that the misfit skips cannot be judged: the suction is not
+// applicable, with the reason (the tanker's repeats are scored from t = 620 s).
+TEST(ExactDetection, PassBeforeTheScoredPartMakesTheSuctionNotApplicable) {
+  testing::ExactCase c = hiding(Ship::Tanker, {{Cause::PassingShipSuction, {{"suction_gain", 1.0}}}});
+  c.repeats = 2;
+  const testing::ExactExperiment early = testing::exact_experiment(c, "suction_early");
+  const Diagnosis d = diagnose(early.experiment, early.stated, [] {
+    DiagnosisOptions o;
+    o.candidates = {Cause::PassingShipSuction, Cause::HeadingOffset};
+    o.max_causes = 1;
+    return o;
+  }());
+  ASSERT_FALSE(d.passes.empty());
+  const auto suction = std::find_if(d.passes.front().candidates.begin(), d.passes.front().candidates.end(),
+                                    [](const CandidateFit& f) { return f.effects.back().cause == Cause::PassingShipSuction; });
+  ASSERT_NE(suction, d.passes.front().candidates.end());
+  EXPECT_FALSE(suction->applicable);
+  EXPECT_NE(suction->evidence.find("outside the part of the records the misfit scores"), std::string::npos) << suction->evidence;
+  // Abeam at 1100 s the same pass is tried.
+  c.passing_abeam_time = kTankerAbeamTime;
+  const testing::ExactExperiment late = testing::exact_experiment(c, "suction_late");
+  ForwardModelOptions options;
+  options.misfit.skip_start = d.skipped_start;
+  std::string why_not;
+  EXPECT_TRUE(ForwardModel(late.stated, late.experiment, options).applicable(Cause::PassingShipSuction, why_not)) << why_not;
 }
 
 INSTANTIATE_TEST_SUITE_P(Fpso, ExactDetectionTest, ::testing::ValuesIn(cases_of(Ship::Fpso)), detection_name);

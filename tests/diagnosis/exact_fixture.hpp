@@ -10,7 +10,7 @@
 // The case, as tests/experiments/detection_fixture.hpp sets up the time-domain detection tests:
 // deep water, gauge S1 80 m to starboard of the origin, long-crested JONSWAP Hs 3 m, Tp 10 s at
 // 150 deg, a stated passing ship (250 m x 40 m x 12 m at 12 m/s on the track y = -300 m toward
-// +x, abeam at 300 s), roll damping stated and true (ExactCase::roll_damping, by default FPSO
+// +x, abeam at 300 s unless ExactCase says otherwise), roll damping stated and true (ExactCase::roll_damping, by default FPSO
 // b44 = 6e8 N m s/rad, about 2 % of critical; tanker 9.7e7 N m s/rad, 1 % of critical); noise 3 % of the gauge's rms and 5 % of
 // each motion's; 5 repeats of 600 s at 1 Hz. SI units.
 #include <cstdint>
@@ -85,6 +85,7 @@ struct ExactCase {
   double motion_noise = 0.05;       // of each motion's rms
   ExactSea sea;                     // Hs 3 m, Tp 10 s at 150 deg
   double passing_speed = 12.0;      // m/s of the stated passing ship
+  double passing_abeam_time = 300.0;  // s: when the stated passing ship is abeam
   std::optional<double> roll_damping;  // N m s/rad, stated and true; default_roll_damping(ship) unless given
 };
 
@@ -100,6 +101,7 @@ inline ExactSynthesisSpec exact_spec(const ExactCase& c) {
   else spec.ship.length = 246.0, spec.ship.beam = 32.0, spec.ship.draft = 12.0;
   spec.gauges = {experiments::Gauge{"S1", 0.0, -80.0}};
   spec.passing_ship = stated_passing_ship(c.passing_speed);
+  spec.passing_ship->abeam_time = c.passing_abeam_time;
   spec.sea = c.sea;
   spec.hidden = c.hidden;
   spec.mixing = c.mixing;
