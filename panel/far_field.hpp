@@ -26,10 +26,19 @@ std::complex<double> radiation_kochin_function(const BoundarySurface& surface,
                                                const Eigen::VectorXcd& phi, int mode, double K,
                                                double theta);
 
-// B_jj from the far-field energy flux, the theta integral by the trapezoidal rule on `angles`
-// points (spectrally accurate for the periodic integrand).
-double far_field_damping(const BoundarySurface& surface, const SymmetryGroup& group,
-                         const Eigen::VectorXcd& phi, int mode, double omega, double rho,
-                         double g, int angles = 72);
+// H_j(theta) of every mode at once (the same sums, one E per quadrature point for all modes):
+// column j of `potentials` is mode j's radiation potential on the stored body panels.
+Eigen::VectorXcd radiation_kochin_functions(const BoundarySurface& surface,
+                                            const SymmetryGroup& group,
+                                            const Eigen::MatrixXcd& potentials, double K,
+                                            double theta);
+
+// B_jj of every mode j (column j of `potentials` as above) from the far-field energy flux, the
+// theta integral by the trapezoidal rule on `angles` points (spectrally accurate for the
+// periodic integrand). The angles run in parallel; the sum is taken in their order, so the
+// result does not depend on the thread count.
+Eigen::VectorXd far_field_damping(const BoundarySurface& surface, const SymmetryGroup& group,
+                                  const Eigen::MatrixXcd& potentials, double omega, double rho,
+                                  double g, int angles = 72);
 
 }  // namespace hydrobem::panel

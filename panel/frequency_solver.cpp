@@ -205,14 +205,12 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
       }
     }
   }
-  // The energy-flux check of every mode, the modes in parallel (each is a serial sum).
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int j = 0; j < modes; ++j) {
-    result.far_field_damping[j] =
-        std::isfinite(options.depth)
-            ? std::numeric_limits<double>::quiet_NaN()
-            : far_field_damping(surface, group, result.radiation_potential.col(j), j, omega,
-                                options.rho, options.g);
+  // The energy-flux check of every mode (deep water only).
+  if (std::isfinite(options.depth)) {
+    result.far_field_damping.setConstant(std::numeric_limits<double>::quiet_NaN());
+  } else {
+    result.far_field_damping = far_field_damping(surface, group, result.radiation_potential, omega,
+                                                 options.rho, options.g);
   }
   result.scattering = result.excitation - result.froude_krylov;
   return result;
