@@ -2,7 +2,7 @@
 // Chebyshev series on rectangles, fitted at Chebyshev points of the first kind and evaluated by
 // explicit polynomial values (Trefethen 2013, "Approximation Theory and Approximation Practice",
 // ch. 3–4: interpolation in these points converges geometrically for analytic functions).
-// Used by the Green-function tables: coefficients are computed once at start-up, never stored.
+// Used by the deep-water Green function's tables, fitted at build time (green/deep_water_tables.hpp).
 // Several functions of the same variables share one series object, so one evaluation of the
 // polynomial values T_k serves them all.
 //

@@ -6,130 +6,27 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <numbers>
-#include <vector>
 
-#include "green/chebyshev_series.hpp"
+#include "green/deep_water_tables.hpp"
 
 namespace hydrobem::green {
 namespace {
 
 using std::numbers::pi;
-using detail::ChebyshevSeries1D;
-using detail::ChebyshevSeries2D;
+using namespace detail;  // the tables, their layout and constants
+using Tables = DeepWaterTables;
 
-constexpr double near_size = 2.0;    // near field: X < 2 and Y < 2, in polar (ρ, μ)
-constexpr double table_size = 24.0;  // 2-D tables of (X, Y) up to 24; far field beyond
-constexpr double square = 2.0;       // side of the middle squares
-constexpr int squares = 12;          // table_size / square
-constexpr int near_pieces = 4;       // radial pieces of [0, 2√2]
-constexpr int near_mu_pieces = 2;    // pieces of μ ∈ [0, 1]
-constexpr double near_radius = 2.8284271247461903;  // near_size √2
-constexpr int bessel_pieces = 24;    // J0, J1 on pieces of length 1 up to table_size
-constexpr double far_bessel_size = 128.0;  // J0, J1, Y0, Y1 on pieces of length 1 from 24 to 128,
-constexpr int far_bessel_pieces = 104;     // (far_bessel_size − table_size); Hankel's expansion beyond
-static_assert(far_bessel_pieces == static_cast<int>(far_bessel_size - table_size));
-constexpr int far_t_pieces = 6;      // far field: pieces of t = 24/ρ ∈ (0, 1]
-constexpr int far_mu_pieces = 3;     // and of μ ∈ [0, 1]
-
-constexpr int near_terms = 8;
-constexpr int middle_terms = 10;
-constexpr int bessel_terms = 10;
-constexpr int far_terms = 5;
-
-struct Tables {
-  // J0, J1 on [0, 24] (pieces [i, i + 1]).
-  std::array<ChebyshevSeries1D<bessel_terms, 2>, bessel_pieces> bessel;
-  // J0, J1, Y0, Y1 on [24, 128] (pieces [24 + i, 25 + i]).
-  std::array<ChebyshevSeries1D<bessel_terms, 4>, far_bessel_pieces> far_bessel;
-  // S = Re F + 2 e^{−Y} J0 ln ρ  and  S_X = (ρ/X)(Re F_X − 2 e^{−Y} J1 ln ρ) + 2 e^{−Y} J0/(Y + ρ)
-  // on pieces of [0, 2√2] × [0, 1] in (ρ, μ), index near_mu_pieces · (ρ piece) + (μ piece).
-  std::array<ChebyshevSeries2D<near_terms, near_terms, 2>, near_pieces * near_mu_pieces> near;
-  // Re F and Re F_X on the squares [2i, 2i + 2] × [2j, 2j + 2] (the square (0, 0) unused).
-  std::vector<ChebyshevSeries2D<middle_terms, middle_terms, 2>> middle;
-  // The non-oscillatory far field (far_non_oscillatory below) on pieces of (t, μ), index
-  // far_mu_pieces · (t piece) + (μ piece).
-  std::array<ChebyshevSeries2D<far_terms, far_terms, 2>, far_t_pieces * far_mu_pieces> far;
-};
-
-// The non-oscillatory part of Re F for ρ ≥ 24 (Newman 1985; repeated integration by parts of
-// the formula in deep_water.hpp; Re F = N − 2π e^{−Y} Y0(X)):
-//   N = −2 Σ_k k! P_k(μ)/ρ^{k+1} = −2 g/ρ,   ∂N/∂X = 2 (X/ρ³) h,   ∂N/∂Y = −N − 2/ρ,
-//   g = Σ_k k! P_k(μ) ρ^{−k},   h = Σ_k k! P'_{k+1}(μ) ρ^{−k},
-// using (−∂_Y)^k (1/ρ) = k! P_k(μ)/ρ^{k+1} and ∂_X [P_k/ρ^{k+1}] = −(X/ρ) P'_{k+1}(μ)/ρ^{k+2}.
-// The series is asymptotic: summed (at set-up only) until the terms stop decreasing or fall
-// below 1e-17 of the first; at ρ = 24 the smallest term is 24!/24^24 ≈ 5e-10.
-std::array<double, 2> far_non_oscillatory(double rho, double mu) {
-  const double inv_rho = 1.0 / rho;
-  double term = 1.0;               // k!/ρ^k
-  double P_k = 1.0, P_k1 = mu;     // P_k(μ), P_{k+1}(μ)
-  double dP_k = 0.0, dP_k1 = 1.0;  // P'_k(μ), P'_{k+1}(μ)
-  double g = 0.0, h = 0.0;
-  for (int k = 0; k < 60; ++k) {
-    g += term * P_k;
-    h += term * dP_k1;
-    const double next = term * (k + 1) * inv_rho;
-    if (next > term || next < 1e-17) break;
-    term = next;
-    // Bonnet: (k+2) P_{k+2} = (2k+3) μ P_{k+1} − (k+1) P_k;  P'_{k+2} = P'_k + (2k+3) P_{k+1}.
-    const double P_k2 = ((2 * k + 3) * mu * P_k1 - (k + 1) * P_k) / (k + 2);
-    const double dP_k2 = dP_k + (2 * k + 3) * P_k1;
-    P_k = P_k1;
-    P_k1 = P_k2;
-    dP_k = dP_k1;
-    dP_k1 = dP_k2;
-  }
-  return {g, h};
-}
-
-std::unique_ptr<Tables> build_tables() {
-  auto t = std::make_unique<Tables>();
-  for (int i = 0; i < bessel_pieces; ++i)
-    t->bessel[i].fit(i, i + 1.0, [](double x) {
-      return std::array<double, 2>{std::cyl_bessel_j(0.0, x), std::cyl_bessel_j(1.0, x)};
-    });
-  for (int i = 0; i < far_bessel_pieces; ++i)
-    t->far_bessel[i].fit(table_size + i, table_size + i + 1.0, [](double x) {
-      return std::array<double, 4>{std::cyl_bessel_j(0.0, x), std::cyl_bessel_j(1.0, x),
-                                   std::cyl_neumann(0.0, x), std::cyl_neumann(1.0, x)};
-    });
-  for (int i = 0; i < near_pieces * near_mu_pieces; ++i) {
-    const int radial = i / near_mu_pieces, angular = i % near_mu_pieces;
-    const double r0 = near_radius * radial / near_pieces, r1 = near_radius * (radial + 1) / near_pieces;
-    const double m0 = double(angular) / near_mu_pieces, m1 = double(angular + 1) / near_mu_pieces;
-    t->near[i].fit(r0, r1, m0, m1, [](double rho, double mu) {
-      const double Y = rho * mu, X = rho * std::sqrt((1.0 - mu) * (1.0 + mu));
-      const DeepWaterKernel k = deep_water_kernel_by_quadrature(X, Y);
-      const double decay = std::exp(-Y), log_rho = std::log(rho);
-      const double J0 = std::cyl_bessel_j(0.0, X), J1 = std::cyl_bessel_j(1.0, X);
-      return std::array<double, 2>{
-          k.F.real() + 2.0 * decay * J0 * log_rho,
-          rho / X * (k.dF_dX.real() - 2.0 * decay * J1 * log_rho) + 2.0 * decay * J0 / (Y + rho)};
-    });
-  }
-  t->middle.resize(squares * squares);
-  for (int i = 0; i < squares; ++i)
-    for (int j = 0; j < squares; ++j) {
-      if (i == 0 && j == 0) continue;
-      t->middle[i * squares + j].fit(square * i, square * (i + 1), square * j, square * (j + 1),
-                                     [](double X, double Y) {
-                                       const DeepWaterKernel k = deep_water_kernel_by_quadrature(X, Y);
-                                       return std::array<double, 2>{k.F.real(), k.dF_dX.real()};
-                                     });
-    }
-  for (int i = 0; i < far_t_pieces * far_mu_pieces; ++i) {
-    const int radial = i / far_mu_pieces, angular = i % far_mu_pieces;
-    t->far[i].fit(double(radial) / far_t_pieces, double(radial + 1) / far_t_pieces,
-                  double(angular) / far_mu_pieces, double(angular + 1) / far_mu_pieces,
-                  [](double far_t, double mu) { return far_non_oscillatory(table_size / far_t, mu); });
-  }
-  return t;
-}
-
+// The tables fitted at build time (green/deep_water_tables.hpp), copied once into place.
 const Tables& tables() {
-  static const std::unique_ptr<Tables> instance = build_tables();
+  static const std::unique_ptr<const Tables> instance = [] {
+    auto t = std::make_unique<Tables>();
+    std::memcpy(static_cast<void*>(t.get()), deep_water_table_data.data(), sizeof(Tables));
+    return t;
+  }();
   return *instance;
 }
 

@@ -26,9 +26,10 @@
 //   J0, J1 by 10-term Chebyshev series on unit pieces up to X = 24; J0, J1, Y0, Y1 likewise from
 //     24 to 128, and by Hankel's asymptotic expansion (A&S 9.2.5–10) beyond;
 //   F_Y = −F − 2/ρ everywhere.
-// The Chebyshev coefficients are computed once, at the first call (thread-safe static; ~0.5–1 s),
-// from an accurate slow evaluation of the formula above (adaptive Gauss–Kronrod quadrature) and,
-// for N, from its series; no tables are stored in the source. Evaluation costs ~50–57 ns per
+// The Chebyshev coefficients are fitted from an accurate slow evaluation of the formula above
+// (adaptive Gauss–Kronrod quadrature) and, for N, from its series, once, at build time
+// (green/deep_water_tables.hpp: ~0.3 s of CPU there); a process copies them into place at its
+// first call (well under a millisecond). Evaluation costs ~50–57 ns per
 // point on one core of the loaded 2-core development machine (bench/RESULTS.md).
 //
 // At ρ = 0 (both points on the free surface, R = 0) Re G_wave has a logarithmic singularity:
