@@ -105,14 +105,16 @@ IncidentParts incident_parts(const BoundarySurface& s, const SymmetryGroup& grou
 
 }  // namespace
 
+double memory_limit_bytes(const SolverOptions& options) {
+  if (options.memory_limit_bytes > 0.0) return options.memory_limit_bytes;
+  return 0.8 * static_cast<double>(::sysconf(_SC_PHYS_PAGES)) *
+         static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+}
+
 void check_memory(const BoundarySurface& surface, const SolverOptions& options) {
   const SymmetryGroup group(surface.symmetry);  // empty when the surface was built unfolded
   const double needed = influence_memory_bytes(surface, group);
-  double limit = options.memory_limit_bytes;
-  if (limit <= 0.0) {
-    limit = 0.8 * static_cast<double>(::sysconf(_SC_PHYS_PAGES)) *
-            static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-  }
+  const double limit = memory_limit_bytes(options);
   if (needed > limit) {
     std::ostringstream message;
     message.precision(3);

@@ -59,4 +59,8 @@ Eigen::MatrixXd limit_added_mass(const BoundarySurface& surface, GreenFunctionCh
 // frequency would not fit (options.memory_limit_bytes, or 80% of the machine's memory).
 void check_memory(const BoundarySurface& surface, const SolverOptions& options);
 
+// The bytes a run may use for its matrices: options.memory_limit_bytes, or 80% of the machine's
+// memory when that is 0.
+double memory_limit_bytes(const SolverOptions& options);
+
 }  // namespace hydrobem::panel

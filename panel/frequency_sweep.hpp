@@ -1,8 +1,16 @@
 #pragma once
-// A run over many frequencies: the zero- and infinite-frequency limits, then every frequency in
-// turn (each one's assembly and factorisation are multithreaded). A frequency that fails
-// (singular matrix, no memory) is recorded with its reason and the sweep goes on; failures are
-// reported together at the end (EXAMPLES.md: Capytaine's Failed*Result).
+// A run over many frequencies: the zero- and infinite-frequency limits, then the frequencies. A
+// frequency that fails (singular matrix, no memory) is recorded with its reason and the sweep
+// goes on; failures are reported together at the end (EXAMPLES.md: Capytaine's Failed*Result).
+//
+// Large systems are solved one frequency after another, each one's assembly and factorisation
+// multithreaded. Small ones (at most kConcurrentSystemSize unknowns per symmetry class) run
+// several frequencies at once, one per OpenMP thread, each single-threaded inside: the threads
+// of one small LU wait on each other more than they work, whereas separate frequencies share
+// nothing (SolverOptions::concurrent_frequencies; automatic by default, and only as many at
+// once as the memory limit allows). Either way the results come in the order of the request,
+// the same to round-off (the single-threaded LU may round differently from the threaded one),
+// and the progress counts up one step at a time.
 #include <functional>
 #include <optional>
 #include <string>
@@ -13,6 +21,12 @@
 #include "panel/frequency_solver.hpp"
 
 namespace hydrobem::panel {
+
+// The largest system (unknowns per symmetry class) whose frequencies run concurrently by default.
+// Measured on the 2-core development machine (bench/RESULTS.md, issue 19): two at once took 8-14 %
+// less CPU and wall time than one after another at 968, 1936, 2048 and 3872 unknowns; beyond,
+// untried, the threaded LU of one large system is efficient and the memory would double.
+inline constexpr long kConcurrentSystemSize = 4000;
 
 struct SweepRequest {
   std::vector<double> omega;         // rad/s, > 0
@@ -38,9 +52,15 @@ using SweepProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 // With `cancel`, it is asked before each step (the limits, then each frequency: a frequency
 // already started is finished); once requested, the sweep throws Cancelled with the number of
-// frequencies of request.omega finished and their total.
+// frequencies of request.omega finished and their total. `progress` is called from one thread at
+// a time.
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
                         const SolverOptions& options, const SweepProgress& progress = {},
                         const Cancellation* cancel = nullptr);
+
+// How many frequencies solve_sweep solves at once for this surface, these options and
+// `frequencies` frequencies.
+int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& options,
+                           std::size_t frequencies);
 
 }  // namespace hydrobem::panel

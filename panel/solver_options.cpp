@@ -23,6 +23,9 @@ void SolverOptions::validate() const {
     reject("quadrature_tolerance", quadrature_tolerance, "must lie in (0, 0.1)");
   }
   if (!(memory_limit_bytes >= 0.0)) reject("memory_limit_bytes", memory_limit_bytes, "must be >= 0");
+  if (concurrent_frequencies < 0) {
+    reject("concurrent_frequencies", concurrent_frequencies, "must be >= 0 (0 = automatic)");
+  }
 }
 
 }  // namespace hydrobem::panel

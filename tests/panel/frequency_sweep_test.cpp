@@ -1,10 +1,18 @@
-// The sweep's cancellation (panel/frequency_sweep.hpp, core/cancellation.hpp): asked for after
-// some frequencies, the sweep stops before the next one and says how many were finished.
+// The sweep (panel/frequency_sweep.hpp): its cancellation (core/cancellation.hpp): asked for
+// after some frequencies, the sweep stops before the next one and says how many were finished;
+// and its concurrent frequencies: the results of solving them one after another, in the same
+// order, with the progress counting up one step at a time.
 #include "panel/frequency_sweep.hpp"
 
+#include <algorithm>
+#include <vector>
+
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "meshes/generators.hpp"
+#include "panel/influence_matrices.hpp"
+#include "panel/symmetry_group.hpp"
 
 namespace hydrobem::panel {
 namespace {
@@ -23,7 +31,8 @@ SweepRequest four_frequencies() {
 }
 
 TEST(SweepCancellation, StopsBeforeTheNextFrequencyAndSaysHowManyWereFinished) {
-  const SolverOptions options;
+  SolverOptions options;
+  options.concurrent_frequencies = 1;  // one after another: the next one is never under way
   const BoundarySurface surface = small_hemisphere(options);
   Cancellation cancel;
   std::size_t steps_seen = 0;
@@ -46,6 +55,86 @@ TEST(SweepCancellation, StopsBeforeTheNextFrequencyAndSaysHowManyWereFinished) {
   Cancellation idle;
   const SweepResult all = solve_sweep(surface, four_frequencies(), options, {}, &idle);
   EXPECT_EQ(all.solved.size(), 4u);
+}
+
+TEST(SweepCancellation, ConcurrentFrequenciesUnderWayAreFinishedAndCounted) {
+  SolverOptions options;
+  options.concurrent_frequencies = 2;
+  const BoundarySurface surface = small_hemisphere(options);
+  Cancellation cancel;
+  std::size_t steps_seen = 0;
+  const auto progress = [&](std::size_t done, std::size_t) {
+    steps_seen = done;
+    if (done == 3) cancel.request();  // the first frequency done
+  };
+  try {
+    solve_sweep(surface, four_frequencies(), options, progress, &cancel);
+    FAIL() << "the sweep ran to its end although cancelled";
+  } catch (const Cancelled& c) {
+    // One thread: 1 finished; two: the other one under way is finished too; never all four.
+    EXPECT_GE(c.done(), 1u);
+    EXPECT_LE(c.done(), 2u);
+    EXPECT_EQ(c.done() + 2, steps_seen) << "a finished frequency not counted, or one counted twice";
+  }
+}
+
+// The largest |a - b| over the largest |b|: round-off apart (the single-threaded LU of each
+// concurrent frequency may round differently from the threaded one) or not.
+template <class Matrix>
+double relative_difference(const Matrix& a, const Matrix& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+TEST(ConcurrentSweep, GivesTheResultsOfOneFrequencyAfterAnotherInTheSameOrder) {
+  constexpr double kRoundOff = 1e-12;
+  SolverOptions serial;
+  serial.concurrent_frequencies = 1;
+  SolverOptions concurrent = serial;
+  concurrent.concurrent_frequencies = 2;
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 200;
+  const BoundarySurface surface = build_boundary_surface(meshes::generate_hemisphere(hemisphere), serial);
+  SweepRequest request = four_frequencies();
+  request.omega = {2.0, 0.5, 1.5, 1.0, 3.0};  // not sorted: the request's order is kept
+  request.headings_deg = {0.0, 45.0};
+  request.zero_frequency_limit = request.infinite_frequency_limit = false;
+  std::vector<std::size_t> steps;
+  const SweepResult one_by_one = solve_sweep(surface, request, serial);
+  const SweepResult together = solve_sweep(surface, request, concurrent,
+                                           [&](std::size_t done, std::size_t) { steps.push_back(done); });
+  ASSERT_EQ(together.solved.size(), request.omega.size());
+  ASSERT_EQ(one_by_one.solved.size(), request.omega.size());
+  for (std::size_t f = 0; f < request.omega.size(); ++f) {
+    const FrequencyResult& a = together.solved[f];
+    const FrequencyResult& b = one_by_one.solved[f];
+    EXPECT_EQ(a.omega, request.omega[f]);
+    EXPECT_LT(relative_difference(a.added_mass, b.added_mass), kRoundOff) << "omega " << a.omega;
+    EXPECT_LT(relative_difference(a.damping, b.damping), kRoundOff) << "omega " << a.omega;
+    EXPECT_LT(relative_difference(a.excitation, b.excitation), kRoundOff) << "omega " << a.omega;
+    EXPECT_LT(relative_difference(a.haskind, b.haskind), kRoundOff) << "omega " << a.omega;
+    EXPECT_LT(relative_difference(a.far_field_damping, b.far_field_damping), kRoundOff);
+  }
+  const std::vector<std::size_t> expected{1, 2, 3, 4, 5};
+  EXPECT_EQ(steps, expected);
+}
+
+TEST(ConcurrentSweep, OnlySmallSystemsAndOnlyWhatTheMemoryHolds) {
+  SolverOptions options;  // automatic
+  const BoundarySurface small = small_hemisphere(options);
+  const int threads = omp_get_max_threads();
+  EXPECT_EQ(concurrent_frequencies(small, options, 10), threads);
+  EXPECT_EQ(concurrent_frequencies(small, options, 1), 1);
+  // Memory for one frequency and a half: one at a time.
+  const SymmetryGroup group(small.symmetry);
+  options.memory_limit_bytes = 1.5 * influence_memory_bytes(small, group);
+  EXPECT_EQ(concurrent_frequencies(small, options, 10), 1);
+  // A large system: one at a time, its threads inside.
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 2 * kConcurrentSystemSize;
+  const BoundarySurface large =
+      build_boundary_surface(meshes::generate_hemisphere(hemisphere), SolverOptions{});
+  ASSERT_GT(static_cast<long>(large.unknowns()), kConcurrentSystemSize);
+  EXPECT_EQ(concurrent_frequencies(large, SolverOptions{}, 10), 1);
 }
 
 }  // namespace
