@@ -119,7 +119,12 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
       stop = true;
     }
 #pragma omp critical(hydrobem_sweep_progress)
-    step_done();
+    try {  // nothing may leave a parallel region by an exception
+      step_done();
+    } catch (...) {
+      if (!outcome.error) outcome.error = std::current_exception();
+      stop = true;
+    }
   }
   for (Outcome& outcome : outcomes) {
     if (outcome.error) std::rethrow_exception(outcome.error);
