@@ -105,14 +105,16 @@ IncidentParts incident_parts(const BoundarySurface& s, const SymmetryGroup& grou
 
 }  // namespace
 
+double memory_limit_bytes(const SolverOptions& options) {
+  if (options.memory_limit_bytes > 0.0) return options.memory_limit_bytes;
+  return 0.8 * static_cast<double>(::sysconf(_SC_PHYS_PAGES)) *
+         static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+}
+
 void check_memory(const BoundarySurface& surface, const SolverOptions& options) {
   const SymmetryGroup group(surface.symmetry);  // empty when the surface was built unfolded
   const double needed = influence_memory_bytes(surface, group);
-  double limit = options.memory_limit_bytes;
-  if (limit <= 0.0) {
-    limit = 0.8 * static_cast<double>(::sysconf(_SC_PHYS_PAGES)) *
-            static_cast<double>(::sysconf(_SC_PAGE_SIZE));
-  }
+  const double limit = memory_limit_bytes(options);
   if (needed > limit) {
     std::ostringstream message;
     message.precision(3);
@@ -205,14 +207,12 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
       }
     }
   }
-  // The energy-flux check of every mode, the modes in parallel (each is a serial sum).
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int j = 0; j < modes; ++j) {
-    result.far_field_damping[j] =
-        std::isfinite(options.depth)
-            ? std::numeric_limits<double>::quiet_NaN()
-            : far_field_damping(surface, group, result.radiation_potential.col(j), j, omega,
-                                options.rho, options.g);
+  // The energy-flux check of every mode (deep water only).
+  if (std::isfinite(options.depth)) {
+    result.far_field_damping.setConstant(std::numeric_limits<double>::quiet_NaN());
+  } else {
+    result.far_field_damping = far_field_damping(surface, group, result.radiation_potential, omega,
+                                                 options.rho, options.g);
   }
   result.scattering = result.excitation - result.froude_krylov;
   return result;
