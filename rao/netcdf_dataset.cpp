@@ -1,25 +1,21 @@
 // NetCDF dataset in Capytaine's layout: writer and reader. Layout, units and sign conventions are
-// stated in netcdf_dataset.hpp; this file only moves numbers between HydroDatabase and the file.
+// stated in capytaine_layout.hpp; this file only moves numbers between the layout and the file.
 #include "rao/netcdf_dataset.hpp"
 
 #include <netcdf.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <cctype>
-#include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstddef>
-#include <ctime>
 #include <functional>
 #include <mutex>
 #include <numbers>
 #include <numeric>
 #include <optional>
-#include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/error.hpp"
@@ -29,8 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 6> kRigidDofNames = {"Surge", "Sway",  "Heave",
-                                                       "Roll",  "Pitch", "Yaw"};
+constexpr std::size_t kRigidModes = 6;
 constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 // The netCDF C library is not thread-safe: one reader or writer at a time in this process.
@@ -39,372 +34,65 @@ std::mutex& netcdf_mutex() {
   return mutex;
 }
 
-// Capytaine's label of a 0-based mode: the rigid-body names, then "mode_7", "mode_8", ...
-std::string dof_label(std::size_t mode) {
-  return mode < kRigidDofNames.size() ? kRigidDofNames[mode] : "mode_" + std::to_string(mode + 1);
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-// Inverse of dof_label, case-insensitive (BEMIO lowers the labels too); nullopt when unknown.
-std::optional<std::size_t> mode_of_label(const std::string& label) {
-  const std::string l = lower(label);
-  for (std::size_t m = 0; m < kRigidDofNames.size(); ++m) {
-    if (l == lower(kRigidDofNames[m])) return m;
-  }
-  if (l.rfind("mode_", 0) == 0 && l.size() > 5 &&
-      std::all_of(l.begin() + 5, l.end(), [](unsigned char c) { return std::isdigit(c); })) {
-    const unsigned long n = std::stoul(l.substr(5));
-    if (n > kRigidDofNames.size()) return n - 1;
-  }
-  return std::nullopt;
-}
+using ComplexTables = std::vector<Eigen::MatrixXcd>;
 
 void check(int status, const std::string& file, const std::string& field, const std::string& what) {
   if (status != NC_NOERR) throw InputError(file, 0, field, what + ": " + nc_strerror(status));
 }
 
 // ------------------------------------------------------------------------------------------------
-// Writing
+// Writing: the dataset of rao/capytaine_layout.hpp, as it is, into the file.
 
-using ComplexTables = std::vector<Eigen::MatrixXcd>;
-
-void require_shape(const std::string& file, const std::string& field, const Eigen::Index rows,
-                   const Eigen::Index cols, const Eigen::Index want_rows,
-                   const Eigen::Index want_cols, std::size_t k) {
-  if (rows != want_rows || cols != want_cols) {
-    std::ostringstream msg;
-    msg << "table " << k << " is " << rows << " x " << cols << ", expected " << want_rows << " x "
-        << want_cols;
-    throw InputError(file, 0, field, msg.str());
-  }
-}
-
-// Every table of the database must match its frequencies, headings and modes.
-void validate_database(const HydroDatabase& db, const std::string& file) {
-  const auto n = static_cast<Eigen::Index>(db.modes);
-  const std::size_t nf = db.omega.size();
-  const auto nh = static_cast<Eigen::Index>(db.heading_deg.size());
-  if (db.modes < 1) throw InputError(file, 0, "modes", std::to_string(db.modes) + " is not >= 1");
-  if (nf == 0) throw InputError(file, 0, "omega", "no frequency: a dataset needs at least one");
-  const auto real_tables = [&](const std::vector<Eigen::MatrixXd>& t, const std::string& field) {
-    if (t.size() != nf) {
-      throw InputError(
-          file, 0, field,
-          std::to_string(t.size()) + " tables for " + std::to_string(nf) + " frequencies");
-    }
-    for (std::size_t k = 0; k < nf; ++k)
-      require_shape(file, field, t[k].rows(), t[k].cols(), n, n, k);
-  };
-  real_tables(db.added_mass, "added_mass");
-  real_tables(db.damping, "damping");
-  // Per-heading tables (complex forces and RAOs, real mean drift): absent, or modes x headings.
-  const auto heading_tables = [&](const auto& t, const std::string& field) {
-    if (t.empty()) return;
-    if (t.size() != nf) {
-      throw InputError(
-          file, 0, field,
-          std::to_string(t.size()) + " tables for " + std::to_string(nf) + " frequencies");
-    }
-    if (nh == 0) throw InputError(file, 0, field, "present but the database has no heading");
-    for (std::size_t k = 0; k < nf; ++k)
-      require_shape(file, field, t[k].rows(), t[k].cols(), n, nh, k);
-  };
-  heading_tables(db.excitation, "excitation");
-  heading_tables(db.froude_krylov, "froude_krylov");
-  heading_tables(db.scattering, "scattering");
-  heading_tables(db.haskind, "haskind");
-  heading_tables(db.rao, "rao");
-  heading_tables(db.mean_drift_far_field, "mean_drift_far_field");
-  heading_tables(db.mean_drift_near_field, "mean_drift_near_field");
-  const auto square = [&](const std::optional<Eigen::MatrixXd>& m, const std::string& field) {
-    if (m) require_shape(file, field, m->rows(), m->cols(), n, n, 0);
-  };
-  square(db.added_mass_zero, "added_mass_zero");
-  square(db.added_mass_infinite, "added_mass_infinite");
-  square(db.restoring, "restoring");
-  square(db.mass, "mass");
-}
-
-std::string iso_time_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
-// Defines dimensions and variables, queues their data, and writes it all after nc_enddef.
-class DatasetWriter {
- public:
-  DatasetWriter(int ncid, std::string file) : ncid_(ncid), file_(std::move(file)) {}
-
-  int dimension(const std::string& name, std::size_t length) {
-    int id = 0;
-    check(nc_def_dim(ncid_, name.c_str(), length, &id), file_, name, "cannot define dimension");
-    return id;
-  }
-
-  int variable(const std::string& name, nc_type type, const std::vector<int>& dims) {
-    int id = 0;
-    check(nc_def_var(ncid_, name.c_str(), type, static_cast<int>(dims.size()), dims.data(), &id),
-          file_, name, "cannot define variable");
-    return id;
-  }
-
-  void text(int var, const std::string& name, const std::string& value) {
-    check(nc_put_att_text(ncid_, var, name.c_str(), value.size(), value.c_str()), file_, name,
+void put_attribute(int ncid, int var, const DatasetAttribute& a, const std::string& file) {
+  if (const auto* text = std::get_if<std::string>(&a.value)) {
+    check(nc_put_att_text(ncid, var, a.name.c_str(), text->size(), text->c_str()), file, a.name,
+          "cannot write attribute");
+  } else {
+    const double number = std::get<double>(a.value);
+    check(nc_put_att_double(ncid, var, a.name.c_str(), NC_DOUBLE, 1, &number), file, a.name,
           "cannot write attribute");
   }
+}
 
-  void number(int var, const std::string& name, double value) {
-    check(nc_put_att_double(ncid_, var, name.c_str(), NC_DOUBLE, 1, &value), file_, name,
-          "cannot write attribute");
+void write_dataset(int ncid, const CapytaineDataset& data, const std::string& file) {
+  std::vector<int> dimension_ids;
+  for (const DatasetDimension& d : data.dimensions) {
+    int id = 0;
+    check(nc_def_dim(ncid, d.name.c_str(), d.length, &id), file, d.name,
+          "cannot define dimension");
+    dimension_ids.push_back(id);
   }
-
-  // A double variable with its values, long_name and units (empty = none).
-  int doubles(const std::string& name, const std::vector<int>& dims, std::vector<double> values,
-              const std::string& long_name, const std::string& units) {
-    const int var = variable(name, NC_DOUBLE, dims);
-    if (!long_name.empty()) text(var, "long_name", long_name);
-    if (!units.empty()) text(var, "units", units);
-    pending_.push_back([this, var, name, v = std::move(values)] {
-      check(nc_put_var_double(ncid_, var, v.data()), file_, name, "cannot write values");
-    });
-    return var;
+  const auto dimension_id = [&](const std::string& name) {
+    for (std::size_t d = 0; d < data.dimensions.size(); ++d) {
+      if (data.dimensions[d].name == name) return dimension_ids[d];
+    }
+    throw InputError(file, 0, name, "no such dimension");
+  };
+  std::vector<int> variable_ids;
+  for (const DatasetVariable& v : data.variables) {
+    std::vector<int> dims;
+    for (const auto& name : v.dims) dims.push_back(dimension_id(name));
+    int id = 0;
+    check(nc_def_var(ncid, v.name.c_str(), v.text ? NC_STRING : NC_DOUBLE,
+                     static_cast<int>(dims.size()), dims.data(), &id),
+          file, v.name, "cannot define variable");
+    for (const DatasetAttribute& a : v.attributes) put_attribute(ncid, id, a, file);
+    variable_ids.push_back(id);
   }
-
-  // A variable-length string variable (NC_STRING, as xarray writes Python strings).
-  int strings(const std::string& name, const std::vector<int>& dims,
-              std::vector<std::string> values, const std::string& long_name) {
-    const int var = variable(name, NC_STRING, dims);
-    if (!long_name.empty()) text(var, "long_name", long_name);
-    pending_.push_back([this, var, name, v = std::move(values)] {
+  for (const DatasetAttribute& a : data.attributes) put_attribute(ncid, NC_GLOBAL, a, file);
+  check(nc_enddef(ncid), file, "", "cannot leave define mode");
+  for (std::size_t k = 0; k < data.variables.size(); ++k) {
+    const DatasetVariable& v = data.variables[k];
+    if (v.text) {
       std::vector<const char*> pointers;
-      for (const auto& s : v) pointers.push_back(s.c_str());
-      check(nc_put_var_string(ncid_, var, pointers.data()), file_, name, "cannot write values");
-    });
-    return var;
-  }
-
-  void finish() {
-    check(nc_enddef(ncid_), file_, "", "cannot leave define mode");
-    for (const auto& write : pending_) write();
-  }
-
- private:
-  int ncid_;
-  std::string file_;
-  std::vector<std::function<void()>> pending_;
-};
-
-// added_mass-like layout (omega, radiating_dof j, influenced_dof i) holding A_k(i, j).
-std::vector<double> radiation_values(const std::vector<Eigen::MatrixXd>& tables, std::size_t n) {
-  std::vector<double> v(tables.size() * n * n);
-  for (std::size_t k = 0; k < tables.size(); ++k) {
-    for (std::size_t j = 0; j < n; ++j) {
-      for (std::size_t i = 0; i < n; ++i) v[(k * n + j) * n + i] = tables[k](i, j);
+      for (const auto& s : v.strings) pointers.push_back(s.c_str());
+      check(nc_put_var_string(ncid, variable_ids[k], pointers.data()), file, v.name,
+            "cannot write values");
+    } else {
+      check(nc_put_var_double(ncid, variable_ids[k], v.numbers.data()), file, v.name,
+            "cannot write values");
     }
   }
-  return v;
-}
-
-// (influenced_dof i, radiating_dof j) holding M(i, j), Capytaine's hydrostatics layout.
-std::vector<double> matrix_values(const Eigen::MatrixXd& m) {
-  std::vector<double> v(static_cast<std::size_t>(m.size()));
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) v[i * m.cols() + j] = m(i, j);
-  }
-  return v;
-}
-
-// (complex, omega, wave_direction, dof) holding conj(X_k(dof, h)): re then im of Capytaine's
-// e^{-iwt} value, the conjugate of hydrobem's e^{+iwt} one (see the header).
-std::vector<double> capytaine_complex_values(const ComplexTables& tables) {
-  const std::size_t nf = tables.size();
-  const auto n = static_cast<std::size_t>(tables.front().rows());
-  const auto nh = static_cast<std::size_t>(tables.front().cols());
-  std::vector<double> v(2 * nf * nh * n);
-  for (std::size_t k = 0; k < nf; ++k) {
-    for (std::size_t h = 0; h < nh; ++h) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::complex<double> capytaine = std::conj(tables[k](i, h));
-        v[((0 * nf + k) * nh + h) * n + i] = capytaine.real();
-        v[((1 * nf + k) * nh + h) * n + i] = capytaine.imag();
-      }
-    }
-  }
-  return v;
-}
-
-// (omega, wave_direction, influenced_dof) holding D_k(dof, h): a real table per heading.
-std::vector<double> heading_values(const std::vector<Eigen::MatrixXd>& tables) {
-  const std::size_t nf = tables.size();
-  const auto n = static_cast<std::size_t>(tables.front().rows());
-  const auto nh = static_cast<std::size_t>(tables.front().cols());
-  std::vector<double> v(nf * nh * n);
-  for (std::size_t k = 0; k < nf; ++k) {
-    for (std::size_t h = 0; h < nh; ++h) {
-      for (std::size_t i = 0; i < n; ++i) v[(k * nh + h) * n + i] = tables[k](i, h);
-    }
-  }
-  return v;
-}
-
-ComplexTables difference(const ComplexTables& a, const ComplexTables& b) {
-  ComplexTables d(a.size());
-  for (std::size_t k = 0; k < a.size(); ++k) d[k] = a[k] - b[k];
-  return d;
-}
-
-void write_dataset(int ncid, const HydroDatabase& db, const std::string& file,
-                   const NetcdfOptions& options) {
-  DatasetWriter w(ncid, file);
-  const auto n = static_cast<std::size_t>(db.modes);
-  const std::size_t nf = db.omega.size();
-  const std::size_t nh = db.heading_deg.size();
-  const std::string body =
-      !options.body_name.empty() ? options.body_name : (!db.name.empty() ? db.name : "body");
-
-  // Global attributes.
-  w.text(NC_GLOBAL, "creation_of_dataset", iso_time_now());
-  w.text(NC_GLOBAL, "source", "hydrobem");
-  w.text(NC_GLOBAL, "hydrobem_name", db.name);
-  w.number(NC_GLOBAL, "length_scale", db.length_scale);
-  w.text(NC_GLOBAL, "time_convention",
-         "Capytaine's exp(-i omega t): complex values are the conjugates of hydrobem's "
-         "exp(+i omega t) ones");
-
-  // Dimensions and coordinates.
-  const int d_omega = w.dimension("omega", nf);
-  const int d_rad = w.dimension("radiating_dof", n);
-  const int d_inf = w.dimension("influenced_dof", n);
-  std::vector<std::string> labels;
-  for (std::size_t m = 0; m < n; ++m) labels.push_back(dof_label(m));
-  w.doubles("omega", {d_omega}, db.omega, "Radial frequency", "rad/s");
-  const std::string coordinates = "body_name g rho water_depth";
-  if (options.include_period) {
-    std::vector<double> period(nf);
-    std::transform(db.omega.begin(), db.omega.end(), period.begin(),
-                   [](double w_) { return 2.0 * std::numbers::pi / w_; });
-    w.doubles("period", {d_omega}, period, "Period", "s");
-  }
-  w.strings("radiating_dof", {d_rad}, labels, "Radiating DOF");
-  w.strings("influenced_dof", {d_inf}, labels, "Influenced DOF");
-  w.doubles("rho", {}, {db.rho}, "Fluid density", "kg/m3");
-  w.doubles("g", {}, {db.g}, "Gravity acceleration", "m/s2");
-  w.doubles("water_depth", {}, {db.depth}, "Water depth", "m");
-  w.strings("body_name", {}, {body}, "");
-
-  const auto with_coordinates = [&](int var, bool along_omega) {
-    w.text(var, "coordinates",
-           along_omega && options.include_period ? coordinates + " period" : coordinates);
-  };
-
-  // Radiation.
-  with_coordinates(w.doubles("added_mass", {d_omega, d_rad, d_inf},
-                             radiation_values(db.added_mass, n), "Added mass", ""),
-                   true);
-  with_coordinates(w.doubles("radiation_damping", {d_omega, d_rad, d_inf},
-                             radiation_values(db.damping, n), "Radiation damping", ""),
-                   true);
-  const auto limit = [&](const std::optional<Eigen::MatrixXd>& a, const std::string& name,
-                         const std::string& long_name) {
-    if (a)
-      with_coordinates(w.doubles(name, {d_rad, d_inf}, radiation_values({*a}, n), long_name, ""),
-                       false);
-  };
-  limit(db.added_mass_zero, "zero_frequency_added_mass", "Added mass at zero frequency");
-  limit(db.added_mass_infinite, "infinite_frequency_added_mass",
-        "Added mass at infinite frequency");
-
-  // Excitation: Capytaine's complex encoding, a leading "complex" dimension labelled re, im.
-  if (nh > 0) {
-    const int d_dir = w.dimension("wave_direction", nh);
-    const int d_complex = w.dimension("complex", 2);
-    std::vector<double> radians(nh);
-    std::transform(db.heading_deg.begin(), db.heading_deg.end(), radians.begin(),
-                   [](double deg) { return deg / kDegreesPerRadian; });
-    w.doubles("wave_direction", {d_dir}, radians, "Wave direction", "rad");
-    w.strings("complex", {d_complex}, {"re", "im"}, "");
-    const auto force = [&](const ComplexTables& t, const std::string& name,
-                           const std::string& long_name, int last_dim,
-                           const std::string& derived_from) {
-      if (t.empty()) return;
-      const int var = w.doubles(name, {d_complex, d_omega, d_dir, last_dim},
-                                capytaine_complex_values(t), long_name, "");
-      with_coordinates(var, true);
-      if (!derived_from.empty()) w.text(var, "derived_from", derived_from);
-    };
-    const bool have_fk = !db.froude_krylov.empty();
-    const bool have_sc = !db.scattering.empty();
-    const bool have_ex = !db.excitation.empty();
-    force(db.excitation, "excitation_force", "Excitation force", d_inf, "");
-    if (have_sc) {
-      force(db.scattering, "diffraction_force", "Diffraction force", d_inf, "");
-    } else if (have_fk && have_ex) {
-      force(difference(db.excitation, db.froude_krylov), "diffraction_force", "Diffraction force",
-            d_inf, "excitation_force - Froude_Krylov_force");
-    }
-    if (have_fk) {
-      force(db.froude_krylov, "Froude_Krylov_force", "Froude Krylov force", d_inf, "");
-    } else if (have_sc && have_ex) {
-      force(difference(db.excitation, db.scattering), "Froude_Krylov_force", "Froude Krylov force",
-            d_inf, "excitation_force - diffraction_force");
-    }
-    if (have_ex && !have_fk && !have_sc && options.bemio_placeholders) {
-      ComplexTables zero(nf, Eigen::MatrixXcd::Zero(db.modes, static_cast<Eigen::Index>(nh)));
-      const std::string note = "excitation_force (the split is unknown: Froude_Krylov_force = 0)";
-      force(db.excitation, "diffraction_force", "Diffraction force", d_inf, note);
-      force(zero, "Froude_Krylov_force", "Froude Krylov force", d_inf, note);
-    }
-    force(db.haskind, "Haskind_excitation_force", "Excitation force from the Haskind relations",
-          d_inf, "");
-    force(db.rao, "RAO", "Response amplitude operator", d_rad, "");
-    const auto drift = [&](const std::vector<Eigen::MatrixXd>& t, const std::string& name,
-                           const std::string& long_name, const std::string& method) {
-      if (t.empty()) return;
-      const int var = w.doubles(name, {d_omega, d_dir, d_inf}, heading_values(t), long_name, "");
-      with_coordinates(var, true);
-      w.text(var, "method", method);
-      w.text(var, "units_per_mode",
-             "N/m2 for forces, N m/m2 for moments (per unit wave amplitude squared)");
-    };
-    drift(db.mean_drift_far_field, "mean_drift_far_field", "Mean drift force, far field",
-          "momentum conservation (Kochin function), WAMIT .8; surge, sway and yaw only, the "
-          "other modes 0");
-    drift(db.mean_drift_near_field, "mean_drift_near_field", "Mean drift force, near field",
-          "pressure integration over the body surface, WAMIT .9");
-  }
-
-  // Statics.
-  if (db.restoring) {
-    with_coordinates(w.doubles("hydrostatic_stiffness", {d_inf, d_rad},
-                               matrix_values(*db.restoring), "Hydrostatic stiffness", ""),
-                     false);
-  }
-  if (db.mass) {
-    with_coordinates(
-        w.doubles("inertia_matrix", {d_inf, d_rad}, matrix_values(*db.mass), "Inertia matrix", ""),
-        false);
-  }
-  if (db.displaced_volumes || db.center_of_buoyancy || db.center_of_gravity) {
-    const int d_xyz = w.dimension("xyz", 3);
-    const auto vector3 = [&](const std::optional<Eigen::Vector3d>& v, const std::string& name,
-                             const std::string& long_name, const std::string& units) {
-      if (v) w.doubles(name, {d_xyz}, {v->x(), v->y(), v->z()}, long_name, units);
-    };
-    vector3(db.displaced_volumes, "displaced_volumes",
-            "Displaced volume integrated along x, y, z (WAMIT VOLX, VOLY, VOLZ)", "m3");
-    vector3(db.center_of_buoyancy, "center_of_buoyancy", "Center of buoyancy", "m");
-    vector3(db.center_of_gravity, "center_of_mass", "Center of mass", "m");
-  }
-  w.finish();
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -602,7 +290,7 @@ HydroDatabase read_dataset(int ncid, const std::string& file, const fs::path& pa
   const std::vector<std::size_t> inf_modes = read_dof_modes(r, "influenced_dof");
   // At least the 6 rigid-body modes, as BEMIO reads it; DOFs absent from the file stay zero.
   db.modes = static_cast<int>(
-      std::max({kRigidDofNames.size(), *std::max_element(rad_modes.begin(), rad_modes.end()) + 1,
+      std::max({kRigidModes, *std::max_element(rad_modes.begin(), rad_modes.end()) + 1,
                 *std::max_element(inf_modes.begin(), inf_modes.end()) + 1}));
   const auto n = static_cast<Eigen::Index>(db.modes);
 
@@ -765,25 +453,17 @@ HydroDatabase read_dataset(int ncid, const std::string& file, const fs::path& pa
 
 }  // namespace
 
-void NetcdfOptions::validate() const {
-  if (body_name.find('+') != std::string::npos) {
-    throw InputError("", 0, "body_name",
-                     "'" + body_name + "' contains '+', which Capytaine and BEMIO read as " +
-                         "several bodies joined");
-  }
-}
 
 void write_netcdf(const HydroDatabase& db, const fs::path& path, const NetcdfOptions& options) {
-  options.validate();
   const std::string file = path.string();
-  validate_database(db, file);
+  const CapytaineDataset dataset = capytaine_dataset(db, options, file);
   const std::string temporary = file + ".tmp" + std::to_string(::getpid());
   const std::lock_guard<std::mutex> lock(netcdf_mutex());
   int ncid = 0;
   check(nc_create(temporary.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid), file, "",
         "cannot create " + temporary);
   try {
-    write_dataset(ncid, db, file, options);
+    write_dataset(ncid, dataset, file);
     check(nc_close(ncid), file, "", "cannot close " + temporary);
   } catch (...) {
     nc_abort(ncid);
