@@ -28,17 +28,40 @@ find_package(assimp REQUIRED)
 set(BLA_VENDOR OpenBLAS)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
+# The Python module `hydrobem` (python/): built when Python 3 and Debian's pybind11 are found,
+# unless -DHYDROBEM_BUILD_PYTHON=OFF. The libraries are then compiled position-independent, since
+# they are linked into a shared module.
+set(PYBIND11_FINDPYTHON ON)
+# The Debian interpreter, which has Debian's numpy, xarray and pytest (a python3 first on PATH, as
+# pyenv's, may not).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(python_found ON)
+else()
+  set(python_found OFF)
+endif()
+option(HYDROBEM_BUILD_PYTHON "Build the Python module hydrobem (python/)" ${python_found})
+if(HYDROBEM_BUILD_PYTHON AND NOT python_found)
+  message(FATAL_ERROR "HYDROBEM_BUILD_PYTHON needs Python 3 (python3-dev) and pybind11-dev")
+endif()
 
 include(cmake/hydrobem.cmake)
 
 # One library target per folder of DESIGN.md; each names exactly what it may use.
 # The lower layers come first. A folder joins the build when its CMakeLists.txt exists.
-foreach(dir core meshes green panel rao timedomain wake experiments diagnosis)
+foreach(dir core meshes green panel rao run timedomain wake experiments diagnosis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
 add_subdirectory(apps)
+if(HYDROBEM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(HYDROBEM_BUILD_TESTS)
   enable_testing()

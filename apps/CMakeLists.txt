@@ -1,10 +1,8 @@
 # apps/: the hydrobem program. Every apps/*_command.cpp registers one subcommand.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
-# The run workflow's glue (run file, WAMIT input set, pipeline) shared by solve and convergence.
-file(GLOB run_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run_*.cpp)
-add_executable(hydrobem main.cpp output.cpp interruption.cpp ${command_sources} ${run_sources})
+add_executable(hydrobem main.cpp output.cpp interruption.cpp ${command_sources})
 target_include_directories(hydrobem PRIVATE ${PROJECT_SOURCE_DIR})
-foreach(lib core meshes green panel rao timedomain wake experiments diagnosis)
+foreach(lib core meshes green panel rao run timedomain wake experiments diagnosis)
   if(TARGET hydrobem_${lib})
     target_link_libraries(hydrobem PRIVATE hydrobem::${lib})
   endif()

@@ -20,8 +20,8 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
-#include "apps/run_file.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_file.hpp"
+#include "run/run_pipeline.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "rao/plots.hpp"
@@ -29,6 +29,11 @@
 
 namespace hydrobem::app {
 namespace {
+
+using run::RunResult;
+using run::RunSpec;
+using run::read_run_file;
+using run::run_case;
 
 struct ConvergenceArguments {
   std::string run;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/progress_text.hpp"
+
 namespace hydrobem::app {
 
 void print_json(const nlohmann::json& object) { std::cout << object.dump(2) << std::endl; }
@@ -21,9 +23,7 @@ void Progress::update(std::size_t done) {
   if (!enabled_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double remaining = done > 0 ? elapsed * double(total_ - done) / double(done) : 0.0;
-  std::fprintf(stderr, "\r%s %zu of %zu, elapsed %.1f s, remaining %.1f s   ", label_.c_str(),
-               done, total_, elapsed, remaining);
+  std::fprintf(stderr, "\r%s   ", progress_text(label_, done, total_, elapsed).c_str());
   std::fflush(stderr);
 }
 

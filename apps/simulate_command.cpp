@@ -14,7 +14,7 @@
 #include "apps/output.hpp"
 #include "timedomain/simulation_file.hpp"
 #include "timedomain/simulation_run.hpp"
-#include "timedomain/time_series_plots.hpp"
+#include "timedomain/simulation_summary.hpp"
 
 namespace hydrobem::app {
 namespace {
@@ -29,45 +29,19 @@ void run_simulate(const SimulateArguments& args) {
   const auto start = std::chrono::steady_clock::now();
   const timedomain::SimulationFile sim = timedomain::read_simulation_file(args.file);
   const timedomain::SimulationRun run = timedomain::run_simulation(sim);
-  if (!sim.output.empty()) timedomain::write_time_series_csv(sim.output, run.result);
-  const bool drift = run.drift.values.cols() > 0;
-  std::vector<std::string> plots;
-  if (!sim.plots.empty())
-    for (const auto& path : timedomain::write_simulation_plots(run.result, drift ? &run.drift : nullptr, sim.plots))
-      plots.push_back(path.string());
-  const timedomain::Vector6d mean_drift =
-      drift ? timedomain::Vector6d(run.drift.values.rowwise().mean()) : timedomain::Vector6d::Zero();
+  const std::vector<std::filesystem::path> plots = timedomain::write_simulation_outputs(sim, run);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   for (const auto& warning : run.warnings) print_warning(warning);
-  timedomain::Vector6d largest = timedomain::Vector6d::Zero();
-  for (const auto& x : run.result.position) largest = largest.cwiseMax(x.cwiseAbs());
-  const auto& radiation = run.body.radiation;
   if (args.json) {
-    nlohmann::json summary = {
-        {"file", args.file},
-        {"output", sim.output.string()},
-        {"steps", run.result.steps},
-        {"time_step_s", sim.stepper.time_step},
-        {"largest_stable_step_s", run.result.stability.largest_stable_step},
-        {"memory_duration_s", run.memory.memory_duration},
-        {"radiation_states", radiation.size()},
-        {"radiation_model", "passive state space (band-pass terms, semi-definite weights)"},
-        {"fit_damping_error", radiation.worst_damping_error},
-        {"fit_added_mass_error", radiation.worst_added_mass_error},
-        {"passivity_margin", radiation.passivity_margin},
-        {"table_passivity_margin", radiation.table_passivity_margin},
-        {"kramers_kronig_error", std::vector<double>(run.memory.kramers_kronig_error.data(),
-                                                     run.memory.kramers_kronig_error.data() + 6)},
-        {"largest_motion", std::vector<double>(largest.data(), largest.data() + 6)},
-        {"mean_drift_force", std::vector<double>(mean_drift.data(), mean_drift.data() + 6)},
-        {"plots", plots},
-        {"wall_time_s", seconds},
-        {"warnings", run.warnings}};
-    print_json(summary);
+    print_json(timedomain::simulation_summary(args.file, sim, run, plots, seconds));
     return;
   }
   if (args.quiet) return;
+  const bool drift = run.drift.values.cols() > 0;
+  const timedomain::Vector6d mean_drift = timedomain::mean_drift_force(run);
+  const timedomain::Vector6d largest = timedomain::largest_motion(run.result);
+  const auto& radiation = run.body.radiation;
   std::cout << "simulated " << sim.stepper.duration << " s in " << run.result.steps << " steps of " << sim.stepper.time_step
             << " s (stable up to " << run.result.stability.largest_stable_step << " s) in " << seconds << " s\n"
             << "radiation memory " << run.memory.memory_duration << " s: " << radiation.brief_report() << "\n"
@@ -81,7 +55,7 @@ void run_simulate(const SimulateArguments& args) {
   for (int i = 0; i < 6; ++i) std::cout << ' ' << largest[i];
   std::cout << "\n";
   if (!sim.output.empty()) std::cout << "wrote " << sim.output.string() << "\n";
-  for (const auto& path : plots) std::cout << "wrote " << path << "\n";
+  for (const auto& path : plots) std::cout << "wrote " << path.string() << "\n";
 }
 
 void add_simulate_command(CLI::App& app) {

@@ -1,6 +1,6 @@
 // `hydrobem solve RUN [--quiet] [--json] [-o DIR]`: one run from a TOML run file
-// (apps/run_file.hpp) or from an unchanged WAMIT input set (case.pot or fnames.wam,
-// apps/run_from_wamit.hpp), through apps/run_pipeline.hpp, then a summary.
+// (run/run_file.hpp) or from an unchanged WAMIT input set (case.pot or fnames.wam,
+// run/run_from_wamit.hpp), through run/run_pipeline.hpp, then a summary.
 //
 //   hydrobem solve cases/esso-osaka/run.toml
 //   hydrobem solve tests/data/wamit/01_hemisphere_R1_deep_quarter/sphere.pot -o /tmp/sphere
@@ -18,13 +18,21 @@
 #include "apps/command_registry.hpp"
 #include "apps/interruption.hpp"
 #include "apps/output.hpp"
-#include "apps/run_file.hpp"
-#include "apps/run_from_wamit.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_file.hpp"
+#include "run/run_from_wamit.hpp"
+#include "run/run_pipeline.hpp"
 #include "core/error.hpp"
 
 namespace hydrobem::app {
 namespace {
+
+using run::RunResult;
+using run::RunSpec;
+using run::is_wamit_input;
+using run::read_run_file;
+using run::run_case;
+using run::run_spec_from_wamit;
+using run::write_outputs;
 
 struct SolveArguments {
   std::string run;

@@ -1,4 +1,4 @@
-#include "apps/run_file.hpp"
+#include "run/run_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/toml_reader.hpp"
 
-namespace hydrobem::app {
+namespace hydrobem::run {
 
 std::string to_string(FrequencyUnit unit) {
   switch (unit) {
@@ -98,21 +98,11 @@ std::vector<double> read_list_or_range(const TomlReader& r, const toml::table& t
   return out;
 }
 
-// The generator dimensions each generator accepts (meshes/generators.hpp, meshes/tanker_hull.hpp).
-std::vector<std::string_view> dimensions_of(meshes::GeneratorKind kind) {
-  using Kind = meshes::GeneratorKind;
-  switch (kind) {
-    case Kind::Hemisphere: return {"radius"};
-    case Kind::Cylinder: return {"radius", "draft"};
-    case Kind::Barge:
-    case Kind::Wigley: return {"length", "beam", "draft"};
-    case Kind::Tanker:
-      return {"length", "beam", "draft", "block_coefficient", "bilge_radius", "bow_length",
-              "stern_length", "stern_fullness"};
-    case Kind::EssoOsaka: return {};
-  }
-  return {};
-}
+// Every generator dimension's key (GeneratorDimensions).
+constexpr std::string_view kDimensionKeys[] = {"radius",       "draft",        "length",
+                                               "beam",         "block_coefficient",
+                                               "bilge_radius", "bow_length",   "stern_length",
+                                               "stern_fullness"};
 
 void read_mesh(const TomlReader& r, const toml::table& root, RunSpec& spec) {
   const toml::table& t = r.required_table(root, "", "mesh", "the run file needs a [mesh] table with file or generator");
@@ -120,33 +110,21 @@ void read_mesh(const TomlReader& r, const toml::table& root, RunSpec& spec) {
               {"file", "generator", "panels", "symmetry", "transform", "radius", "draft", "length",
                "beam", "block_coefficient", "bilge_radius", "bow_length", "stern_length",
                "stern_fullness"});
-  auto& d = spec.mesh.dimensions;
-  const std::pair<std::string_view, std::optional<double>*> dimensions[] = {
-      {"radius", &d.radius}, {"draft", &d.draft}, {"length", &d.length}, {"beam", &d.beam},
-      {"block_coefficient", &d.block_coefficient}, {"bilge_radius", &d.bilge_radius},
-      {"bow_length", &d.bow_length}, {"stern_length", &d.stern_length},
-      {"stern_fullness", &d.stern_fullness}};
   const bool has_file = t.get("file") != nullptr;
   spec.mesh.generator = r.choice(t, "mesh", "generator", &meshes::generator_kind_from_string);
   if (has_file == spec.mesh.generator.has_value()) r.fail(t, "mesh", "give exactly one of file and generator");
   if (has_file) {
     spec.mesh.file = r.existing_file(t, "mesh", "file");
-    for (const auto& [key, target] : dimensions) {
+    for (const std::string_view key : kDimensionKeys) {
       if (t.get(key)) r.fail(*t.get(key), "mesh." + std::string(key), "applies to a generator only");
     }
     if (t.get("panels")) r.fail(*t.get("panels"), "mesh.panels", "applies to a generator only");
   } else {
     if (const auto panels = r.count(t, "mesh", "panels")) spec.mesh.panels = *panels;
-    const std::vector<std::string_view> allowed = dimensions_of(*spec.mesh.generator);
-    for (const auto& [key, target] : dimensions) {
-      const auto value = r.number(t, "mesh", key);
-      if (!value) continue;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        r.fail(*t.get(key), "mesh." + std::string(key),
-               "is not a dimension of the " + *r.text(t, "mesh", "generator") + " generator");
+    for (const std::string_view key : kDimensionKeys) {
+      if (const auto value = r.number(t, "mesh", key)) {
+        r.checked(*t.get(key), "mesh", [&] { set_generator_dimension(spec.mesh, key, *value); });
       }
-      if (!(*value > 0.0) && key != "bilge_radius") r.fail(*t.get(key), "mesh." + std::string(key), "must be > 0");
-      *target = value;
     }
   }
   if (const auto symmetry = r.boolean(t, "mesh", "symmetry")) spec.mesh.use_symmetry = *symmetry;
@@ -286,6 +264,97 @@ void read_solver_and_output(const TomlReader& r, const toml::table& root, RunSpe
 
 }  // namespace
 
+std::vector<std::string_view> generator_dimensions(meshes::GeneratorKind kind) {
+  using Kind = meshes::GeneratorKind;
+  switch (kind) {
+    case Kind::Hemisphere: return {"radius"};
+    case Kind::Cylinder: return {"radius", "draft"};
+    case Kind::Barge:
+    case Kind::Wigley: return {"length", "beam", "draft"};
+    case Kind::Tanker:
+      return {"length", "beam", "draft", "block_coefficient", "bilge_radius", "bow_length",
+              "stern_length", "stern_fullness"};
+    case Kind::EssoOsaka: return {};
+  }
+  return {};
+}
+
+void set_generator_dimension(MeshSpec& mesh, std::string_view key, double value) {
+  const std::string field(key);
+  const std::vector<std::string_view> allowed = generator_dimensions(*mesh.generator);
+  if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+    throw InputError("", 0, field,
+                     "is not a dimension of the " + meshes::to_string(*mesh.generator) +
+                         " generator");
+  }
+  if (!std::isfinite(value) || !(value > 0.0 || (key == "bilge_radius" && value == 0.0))) {
+    throw InputError("", 0, field, std::to_string(value) + " must be > 0");
+  }
+  GeneratorDimensions& d = mesh.dimensions;
+  const std::pair<std::string_view, std::optional<double>*> targets[] = {
+      {"radius", &d.radius}, {"draft", &d.draft}, {"length", &d.length}, {"beam", &d.beam},
+      {"block_coefficient", &d.block_coefficient}, {"bilge_radius", &d.bilge_radius},
+      {"bow_length", &d.bow_length}, {"stern_length", &d.stern_length},
+      {"stern_fullness", &d.stern_fullness}};
+  for (const auto& [name, target] : targets) {
+    if (name == key) *target = value;
+  }
+}
+
+void validate(const RunSpec& spec) {
+  const std::string file = spec.source.string();
+  const auto require = [&](bool ok, const std::string& key, const std::string& rule) {
+    if (!ok) throw InputError(file, 0, key, rule);
+  };
+  const MeshSpec& m = spec.mesh;
+  require(int(m.file.has_value()) + int(m.generator.has_value()) + int(m.given.has_value()) == 1,
+          "mesh", "give exactly one of a mesh file, a generator and a mesh");
+  m.transform.validate();
+  require(spec.depth > 0.0, "environment.depth",
+          "must be > 0 m or infinite");
+  require(std::isfinite(spec.rho) && spec.rho > 0.0, "environment.rho", "must be > 0 kg/m^3");
+  require(std::isfinite(spec.g) && spec.g > 0.0, "environment.g", "must be > 0 m/s^2");
+  require(!spec.omega.empty(), "frequencies", "at least one frequency is needed");
+  for (std::size_t k = 0; k < spec.omega.size(); ++k) {
+    require(std::isfinite(spec.omega[k]) && spec.omega[k] > 0.0, "frequencies",
+            "every frequency must be finite and > 0, not " + std::to_string(spec.omega[k]));
+    require(k == 0 || spec.omega[k] > spec.omega[k - 1], "frequencies",
+            "must be ascending and distinct");
+  }
+  require(!spec.headings_deg.empty(), "headings", "at least one heading is needed");
+  for (const double beta : spec.headings_deg) {
+    require(beta >= -360.0 && beta <= 360.0, "headings",
+            "heading " + std::to_string(beta) + " deg is outside [-360, 360]");
+  }
+  const MassSpec& mass = spec.mass;
+  require(!mass.mass || (std::isfinite(*mass.mass) && *mass.mass > 0.0), "mass.mass",
+          "must be > 0 kg");
+  require(!mass.cog || mass.cog->allFinite(), "mass.cog", "must be finite");
+  require(!mass.gyration_radii || (mass.gyration_radii->allFinite() &&
+                                   mass.gyration_radii->minCoeff() >= 0.0),
+          "mass.gyration_radii", "must be >= 0 m");
+  require(!(mass.gyration_radii && mass.inertia), "mass.inertia",
+          "give either gyration_radii or inertia, not both");
+  require(!mass.inertia || mass.inertia->allFinite(), "mass.inertia", "must be finite");
+  const auto matrix6 = [&](const Eigen::MatrixXd& a, const std::string& key) {
+    require(a.size() == 0 || (a.rows() == 6 && a.cols() == 6 && a.allFinite()), key,
+            "must be a finite 6x6 matrix");
+  };
+  matrix6(spec.external_damping, "damping.external");
+  matrix6(spec.external_stiffness, "stiffness.external");
+  require(spec.quadratic_damping.size() == 0 ||
+              (spec.quadratic_damping.size() == 6 && spec.quadratic_damping.allFinite() &&
+               spec.quadratic_damping.minCoeff() >= 0.0),
+          "damping.quadratic", "must be 6 numbers >= 0");
+  require(std::isfinite(spec.wave_amplitude) && spec.wave_amplitude > 0.0,
+          "damping.wave_amplitude", "must be > 0 m");
+  for (std::size_t i = 0; i < spec.field_points.size(); ++i) {
+    require(spec.field_points[i].allFinite() && spec.field_points[i].z() <= 0.0,
+            "field_points.points",
+            "point " + std::to_string(i + 1) + " must be finite and in the water (z <= 0)");
+  }
+}
+
 RunSpec read_run_file(const std::filesystem::path& path) {
   const TomlReader r(path);
   const toml::table& root = r.root();
@@ -306,4 +375,4 @@ RunSpec read_run_file(const std::filesystem::path& path) {
   return spec;
 }
 
-}  // namespace hydrobem::app
+}  // namespace hydrobem::run

@@ -48,11 +48,12 @@
 #include "meshes/generators.hpp"
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mass_properties.hpp"
+#include "meshes/mesh.hpp"
 #include "meshes/mesh_operations.hpp"
 #include "rao/body_frame.hpp"
 #include "rao/wamit_writer.hpp"
 
-namespace hydrobem::app {
+namespace hydrobem::run {
 
 enum class FrequencyUnit { RadiansPerSecond, Hertz, PeriodSeconds };
 std::string to_string(FrequencyUnit unit);                   // "rad/s", "Hz", "s"
@@ -72,13 +73,14 @@ struct GeneratorDimensions {
 
 struct MeshSpec {
   std::optional<std::filesystem::path> file;  // absolute, or relative to the working directory
+  std::optional<meshes::Mesh> given;          // a mesh built in code (python/), instead of a file
   std::optional<meshes::GeneratorKind> generator;
   std::size_t panels = 1000;                  // full-body target for a generator
   GeneratorDimensions dimensions;
   meshes::TransformOptions transform;
   bool use_symmetry = true;
   // A mesh in the body's own coordinates, put in place as WAMIT's XBODY does (set by the WAMIT
-  // route, apps/run_from_wamit.hpp): the lid is recognised after placing (meshes::place_body),
+  // route, run/run_from_wamit.hpp): the lid is recognised after placing (meshes::place_body),
   // the coefficients are about the body origin in body axes (rao/body_frame.hpp) and the mass
   // properties are in body coordinates. Not combined with `transform`.
   std::optional<rao::BodyFrame> body_frame;
@@ -124,7 +126,7 @@ struct RunSpec {
                                     OutputFormat::Mesh, OutputFormat::Netcdf};
   // Names the WAMIT files as WAMIT does (prefix.1 ...) and writes a header line (NUMHDR = 1).
   bool wamit_header = false;
-  // Which WAMIT tables are written, as a WAMIT .frc's IOPTN decides (apps/run_from_wamit.hpp);
+  // Which WAMIT tables are written, as a WAMIT .frc's IOPTN decides (run/run_from_wamit.hpp);
   // a run file writes every one it has. `wamit_files.motions` off: no RAOs are computed (so no
   // mass or inertia is needed), no .4 and no drift.
   rao::WamitFileSwitches wamit_files;
@@ -137,7 +139,20 @@ struct RunSpec {
 // Reads and checks a run file. Throws InputError (file, line, key, rule) for the first problem.
 RunSpec read_run_file(const std::filesystem::path& path);
 
+// Checks a RunSpec built in code (python/) by the rules read_run_file applies to a run file's
+// values, each problem an InputError naming the run file's dotted key: one mesh source, omega
+// finite, > 0, ascending and distinct, headings in [-360, 360], depth, rho, g, the mass and its
+// radii, the 6x6 matrices, quadratic damping >= 0, wave_amplitude > 0, field points in the water.
+void validate(const RunSpec& spec);
+
+// The dimensions the generator `kind` accepts, by their run-file keys ("radius", ...).
+std::vector<std::string_view> generator_dimensions(meshes::GeneratorKind kind);
+
+// Sets mesh.dimensions' `key` for the generator mesh.generator; InputError (field `key`) when
+// that generator has no such dimension or the value is not > 0 (bilge_radius may be 0).
+void set_generator_dimension(MeshSpec& mesh, std::string_view key, double value);
+
 // omega (rad/s) of a value in `unit`: Hz -> 2 pi f, period T (s) -> 2 pi / T.
 double to_omega(double value, FrequencyUnit unit);
 
-}  // namespace hydrobem::app
+}  // namespace hydrobem::run

@@ -1,4 +1,4 @@
-#include "apps/run_from_wamit.hpp"
+#include "run/run_from_wamit.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 #include "meshes/gdf_io.hpp"
 #include "rao/wamit_inputs.hpp"
 
-namespace hydrobem::app {
+namespace hydrobem::run {
 namespace fs = std::filesystem;
 namespace {
 
@@ -139,4 +139,4 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   return spec;
 }
 
-}  // namespace hydrobem::app
+}  // namespace hydrobem::run

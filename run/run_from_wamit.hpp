@@ -1,5 +1,5 @@
 #pragma once
-// A RunSpec (apps/run_file.hpp) from a WAMIT input set, so that `hydrobem solve case.pot` or
+// A RunSpec (run/run_file.hpp) from a WAMIT input set, so that `hydrobem solve case.pot` or
 // `hydrobem solve fnames.wam` runs a WAMIT user's case unchanged (WAMIT User Manual v7.4,
 // chapter 4; readers in rao/wamit_inputs.hpp):
 //
@@ -28,9 +28,9 @@
 // other than 0, 1, 3.
 #include <filesystem>
 
-#include "apps/run_file.hpp"
+#include "run/run_file.hpp"
 
-namespace hydrobem::app {
+namespace hydrobem::run {
 
 RunSpec run_spec_from_wamit(const std::filesystem::path& fnames_or_pot,
                             const std::filesystem::path& output_folder);
@@ -38,4 +38,4 @@ RunSpec run_spec_from_wamit(const std::filesystem::path& fnames_or_pot,
 // True when `path` names a WAMIT input set (.pot, or a file called fnames.wam), any case.
 bool is_wamit_input(const std::filesystem::path& path);
 
-}  // namespace hydrobem::app
+}  // namespace hydrobem::run

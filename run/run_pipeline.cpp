@@ -1,4 +1,4 @@
-#include "apps/run_pipeline.hpp"
+#include "run/run_pipeline.hpp"
 
 #include <algorithm>
 #include <array>
@@ -28,7 +28,7 @@
 #include "rao/wamit_out_writer.hpp"
 #include "rao/wamit_writer.hpp"
 
-namespace hydrobem::app {
+namespace hydrobem::run {
 namespace {
 
 template <class Options>
@@ -281,8 +281,9 @@ rao::BodyScale body_scale(const meshes::Mesh& mesh, double resolved_omega, bool 
 
 BuiltMesh build_mesh(const RunSpec& spec) {
   BuiltMesh built;
-  built.mesh = spec.mesh.file ? meshes::read_mesh(spec.mesh.file->string())
-                              : generate(spec.mesh, built.preset_mass);
+  built.mesh = spec.mesh.given  ? *spec.mesh.given
+               : spec.mesh.file ? meshes::read_mesh(spec.mesh.file->string())
+                                : generate(spec.mesh, built.preset_mass);
   if (spec.mesh.body_frame) {
     if (!spec.mesh.transform.is_identity()) {
       throw InputError(spec.source.string(), 0, "mesh.transform",
@@ -461,4 +462,4 @@ std::vector<std::filesystem::path> write_outputs(const RunSpec& spec, const RunR
   return files;
 }
 
-}  // namespace hydrobem::app
+}  // namespace hydrobem::run

@@ -1,5 +1,6 @@
 #pragma once
-// The glue of `hydrobem solve`: a RunSpec (apps/run_file.hpp) in, every table and plot out.
+// The run workflow of `hydrobem solve` and of python/'s `solve`: a RunSpec (run/run_file.hpp)
+// in, every table and plot out.
 //
 //   mesh (file or generator, transform) -> quality check (meshes/mesh_quality.hpp)
 //   -> hydrostatics (meshes/hydrostatics.hpp: C, V, COB, mass matrix)
@@ -10,16 +11,17 @@
 //   -> files: WAMIT .out .1 .2 .3 .3fk .3sc .4 .8 .9 .hst .mmx, CSV tables (field points included),
 //      SVG plots, the mesh as .gdf.
 //
-// Nothing here prints: warnings and failures come back as data and apps/solve_command.cpp shows
-// them. Every file is written atomically (core/atomic_file.hpp), and only after the whole sweep,
-// so an interrupted or failed run leaves no truncated file behind.
+// Nothing here prints: warnings and failures come back as data and the caller
+// (apps/solve_command.cpp, python/) shows them. Every file is written atomically
+// (core/atomic_file.hpp), and only after the whole sweep, so an interrupted or failed run leaves
+// no truncated file behind.
 #include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "apps/run_file.hpp"
+#include "run/run_file.hpp"
 #include "core/cancellation.hpp"
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mesh.hpp"
@@ -29,7 +31,7 @@
 #include "rao/hydro_database.hpp"
 #include "rao/plausibility.hpp"
 
-namespace hydrobem::app {
+namespace hydrobem::run {
 
 // The mesh the run describes, as stored (half when the generator makes use of symmetry), with
 // its transform applied or put in place (MeshSpec::body_frame). Also returns the preset mass
@@ -64,9 +66,9 @@ struct RunResult {
 // Throws InputError for a bad mesh or options, and for a placed body that makes no sense
 // (meshes/placement_checks.hpp), NumericalError for an added mass no body can have
 // (rao/plausibility.hpp); a frequency that fails is recorded in `failed`.
-// With `cancel` (set by apps/interruption.hpp on SIGINT or SIGTERM), the run stops between
-// frequencies, and once more before the mean drift and field points, throwing Cancelled (core/
-// cancellation.hpp) with the frequencies finished; nothing is written then.
+// With `cancel` (set on SIGINT or SIGTERM by apps/interruption.hpp, on Ctrl-C by python/), the
+// run stops between frequencies, and once more before the mean drift and field points, throwing
+// Cancelled (core/cancellation.hpp) with the frequencies finished; nothing is written then.
 RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {},
                    const Cancellation* cancel = nullptr);
 
@@ -74,4 +76,4 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {
 // returns the files written. Nothing is written when the database has no frequency.
 std::vector<std::filesystem::path> write_outputs(const RunSpec& spec, const RunResult& result);
 
-}  // namespace hydrobem::app
+}  // namespace hydrobem::run

@@ -6,3 +6,6 @@ foreach(dir core meshes green panel rao timedomain wake experiments diagnosis ap
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(HYDROBEM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/run_file.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_file.hpp"
+#include "run/run_pipeline.hpp"
 #include "core/error.hpp"
 #include "tests/apps/cli_runner.hpp"
 
@@ -25,10 +25,10 @@ TEST(DriftRun, DriftSwitchAndFieldPointsFillTheDatabaseAndWriteTheirFiles) {
                          "[solver]\ndrift = true\nlimits = false\n"
                          "[field_points]\npoints = [[4.0, 0.0, 0.0], [0.0, -3.0, -0.5]]\n"
                          "[output]\nformats = [\"wamit\", \"csv\"]\n";
-  const app::RunSpec spec = app::read_run_file(path);
+  const run::RunSpec spec = run::read_run_file(path);
   ASSERT_TRUE(spec.mean_drift);
   ASSERT_EQ(spec.field_points.size(), 2u);
-  const app::RunResult result = app::run_case(spec);
+  const run::RunResult result = run::run_case(spec);
   const rao::HydroDatabase& db = result.database;
   ASSERT_EQ(db.mean_drift_far_field.size(), 2u);
   ASSERT_EQ(db.mean_drift_near_field.size(), 2u);
@@ -45,7 +45,7 @@ TEST(DriftRun, DriftSwitchAndFieldPointsFillTheDatabaseAndWriteTheirFiles) {
   ASSERT_EQ(result.field_points.pressure.size(), 2u);
   EXPECT_EQ(result.field_points.pressure[0].rows(), 2);
   EXPECT_EQ(result.field_points.pressure[0].cols(), 2);
-  const auto files = app::write_outputs(spec, result);
+  const auto files = run::write_outputs(spec, result);
   const auto prefix = spec.output_folder / spec.output_prefix;
   for (const char* suffix : {".8", ".9", "_field_points.csv"}) {
     const std::filesystem::path file(prefix.string() + suffix);
@@ -69,7 +69,7 @@ TEST(DriftRun, FieldPointAboveTheWaterIsRejectedNamingItsLine) {
                          "[headings]\nvalues = [0.0]\n"
                          "[field_points]\npoints = [\n  [1.0, 0.0, 0.0],\n  [2.0, 0.0, 0.5],\n]\n";
   try {
-    app::read_run_file(path);
+    run::read_run_file(path);
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string message = e.what();

@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/run_file.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_file.hpp"
+#include "run/run_pipeline.hpp"
 #include "tests/apps/cli_runner.hpp"
 
 namespace hydrobem::test {
@@ -56,10 +56,10 @@ TEST(FieldVelocityRun, VelocityColumnsAreTheGradientOfThePressurePotential) {
                          "[solver]\nlimits = false\n"
                          "[field_points]\nvelocities = true\npoints = "
                       << points.str() << "\n[output]\nformats = [\"csv\"]\n";
-  const app::RunSpec spec = app::read_run_file(path);
+  const run::RunSpec spec = run::read_run_file(path);
   ASSERT_TRUE(spec.field_point_velocities);
-  const app::RunResult result = app::run_case(spec);
-  app::write_outputs(spec, result);
+  const run::RunResult result = run::run_case(spec);
+  run::write_outputs(spec, result);
   std::ifstream csv((spec.output_folder / spec.output_prefix).string() + "_field_points.csv");
   std::string header;
   std::getline(csv, header);

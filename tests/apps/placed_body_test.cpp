@@ -1,4 +1,4 @@
-// Bodies placed by XBODY on the WAMIT route (apps/run_from_wamit.hpp): a .gdf in body
+// Bodies placed by XBODY on the WAMIT route (run/run_from_wamit.hpp): a .gdf in body
 // coordinates whose waterline lies at z = c, with its interior free-surface (lid) panels for
 // IRR = 1, put in place by XBODY(3) = -c, gives the run of the same body meshed at z = 0, with
 // moments and rotations about the body origin; a heading XBODY(4) and a horizontal offset give
@@ -16,8 +16,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/run_from_wamit.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_from_wamit.hpp"
+#include "run/run_pipeline.hpp"
 #include "meshes/gdf_io.hpp"
 #include "meshes/generators.hpp"
 #include "meshes/lid.hpp"
@@ -72,8 +72,8 @@ fs::path write_case(const fs::path& folder, const std::string& name, const meshe
   return folder / (name + ".pot");
 }
 
-app::RunResult solve(const fs::path& pot) {
-  return app::run_case(app::run_spec_from_wamit(pot, pot.parent_path() / "out"));
+run::RunResult solve(const fs::path& pot) {
+  return run::run_case(run::run_spec_from_wamit(pot, pot.parent_path() / "out"));
 }
 
 // WAMIT's 400-panel hemisphere (quarter mesh) with a quarter lid of 0.2 m squares in z = 0.
@@ -103,10 +103,10 @@ TEST(PlacedBody, LidPanelsOfAGdfWithItsWaterlineAtZcAreRecognisedAfterXbodyPlace
   k.per = {-1.0, 0.0, 1.0, 2.5};
   k.irr = 1;
   const meshes::Mesh mesh = lidded_hemisphere();
-  const app::RunResult level = solve(write_case(folder / "level", "sphere", mesh, k));
+  const run::RunResult level = solve(write_case(folder / "level", "sphere", mesh, k));
   k.xbody = {0.0, 0.0, -c, 0.0};
   k.vcg = c;  // the same centre of gravity, in body coordinates
-  const app::RunResult placed = solve(write_case(folder / "placed", "sphere", raised(mesh, c), k));
+  const run::RunResult placed = solve(write_case(folder / "placed", "sphere", raised(mesh, c), k));
 
   EXPECT_EQ(placed.body_panels, 400u);
   EXPECT_EQ(placed.lid_panels, level.lid_panels);
@@ -170,15 +170,15 @@ TEST(PlacedBody, HeadingAndOffsetGiveTheUnmovedBodysTablesInBodyAxesWithTheGloba
   const auto folder = scratch_folder();
   Case k;
   k.headings = {20.0};
-  const app::RunResult base = solve(write_case(folder / "base", "barge", barge(), k));
+  const run::RunResult base = solve(write_case(folder / "base", "barge", barge(), k));
   // Turned by 90 deg with the waves turned too: the body meets the same wave.
   k.xbody = {0.0, 0.0, 0.0, 90.0};
   k.headings = {110.0};
-  const app::RunResult turned = solve(write_case(folder / "turned", "barge", barge(), k));
+  const run::RunResult turned = solve(write_case(folder / "turned", "barge", barge(), k));
   // Moved to (3, -2) as well: the excitation phase is the incident wave's at the body origin
   // relative to the global origin, exp(-i K (x0 cos beta + y0 sin beta)) (DESIGN.md), K = w^2/g.
   k.xbody = {3.0, -2.0, 0.0, 90.0};
-  const app::RunResult moved = solve(write_case(folder / "moved", "barge", barge(), k));
+  const run::RunResult moved = solve(write_case(folder / "moved", "barge", barge(), k));
 
   const rao::HydroDatabase& a = base.database;
   for (const rao::HydroDatabase* b : {&turned.database, &moved.database}) {

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/run_file.hpp"
+#include "run/run_file.hpp"
 #include "core/error.hpp"
 #include "tests/apps/cli_runner.hpp"
 
@@ -94,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(RunFile, RunFileRejects, testing::ValuesIn(kBadRunFiles
 
 TEST(RunFile, ValidRunFileReadsWithItsFrequenciesInRadiansPerSecond) {
   const auto folder = scratch_folder();
-  const app::RunSpec spec = app::read_run_file(write_run_file(folder, 0, ""));
+  const run::RunSpec spec = run::read_run_file(write_run_file(folder, 0, ""));
   EXPECT_EQ(spec.omega, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(spec.headings_deg, (std::vector<double>{0.0}));
   EXPECT_EQ(spec.mesh.panels, 64u);
@@ -108,7 +108,7 @@ TEST(RunFile, HertzAndPeriodRangesBecomeAscendingOmega) {
   std::ofstream(folder / "hz.toml") << "[mesh]\ngenerator = \"hemisphere\"\n"
                                        "[frequencies]\nunit = \"Hz\"\nstart = 0.2\nstop = 5.0\n"
                                        "count = 25\n[headings]\nstart = 240\nstop = 260\nstep = 5\n";
-  const app::RunSpec hz = app::read_run_file(folder / "hz.toml");
+  const run::RunSpec hz = run::read_run_file(folder / "hz.toml");
   ASSERT_EQ(hz.omega.size(), 25u);
   constexpr double kRoundOff = 1e-12;
   EXPECT_NEAR(hz.omega.front(), 2.0 * std::numbers::pi * 0.2, kRoundOff);
@@ -118,7 +118,7 @@ TEST(RunFile, HertzAndPeriodRangesBecomeAscendingOmega) {
   std::ofstream(folder / "period.toml") << "[mesh]\ngenerator = \"hemisphere\"\n"
                                            "[frequencies]\nunit = \"s\"\nvalues = [10.0, 5.0, 2.0]\n"
                                            "[headings]\nvalues = [0]\n";
-  const app::RunSpec period = app::read_run_file(folder / "period.toml");
+  const run::RunSpec period = run::read_run_file(folder / "period.toml");
   ASSERT_EQ(period.omega.size(), 3u);
   EXPECT_NEAR(period.omega[0], 2.0 * std::numbers::pi / 10.0, kRoundOff);
   EXPECT_NEAR(period.omega[2], 2.0 * std::numbers::pi / 2.0, kRoundOff);
@@ -128,7 +128,7 @@ TEST(RunFile, RunFileWithoutMeshIsAnErrorNamingTheMeshTable) {
   const auto folder = scratch_folder();
   std::ofstream(folder / "no_mesh.toml") << "[frequencies]\nunit = \"rad/s\"\nvalues = [1.0]\n";
   try {
-    app::read_run_file(folder / "no_mesh.toml");
+    run::read_run_file(folder / "no_mesh.toml");
     FAIL() << "a run file without [mesh] was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "mesh");

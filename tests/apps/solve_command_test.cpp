@@ -19,8 +19,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "apps/run_file.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_file.hpp"
+#include "run/run_pipeline.hpp"
 #include "meshes/gdf_io.hpp"
 #include "meshes/generators.hpp"
 #include "rao/wamit_reader.hpp"
@@ -63,13 +63,13 @@ void expect_same_tables(const rao::HydroDatabase& a, const rao::HydroDatabase& b
 }
 
 TEST(SolveRun, SmallHemisphereRunWritesWamitFilesThatReadBackEqualToTheDatabase) {
-  app::RunSpec spec = app::read_run_file(test_data("runs/hemisphere_small.toml"));
+  run::RunSpec spec = run::read_run_file(test_data("runs/hemisphere_small.toml"));
   spec.output_folder = scratch_folder() / "results";
-  const app::RunResult result = app::run_case(spec);
+  const run::RunResult result = run::run_case(spec);
   ASSERT_TRUE(result.failed.empty());
   ASSERT_EQ(result.database.frequency_count(), 3u);
   EXPECT_TRUE(result.raos.all_converged()) << result.raos.brief_report();
-  const auto files = app::write_outputs(spec, result);
+  const auto files = run::write_outputs(spec, result);
   for (const auto& f : files) EXPECT_TRUE(std::filesystem::is_regular_file(f)) << f;
 
   const rao::HydroDatabase back =

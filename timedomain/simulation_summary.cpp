@@ -1,0 +1,62 @@
+#include "timedomain/simulation_summary.hpp"
+
+#include "timedomain/time_series_plots.hpp"
+
+namespace hydrobem::timedomain {
+namespace {
+
+// The six entries of a per-mode vector.
+template <class Vector>
+std::vector<double> six(const Vector& v) {
+  return {v.data(), v.data() + 6};
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> write_simulation_outputs(const SimulationFile& sim,
+                                                            const SimulationRun& run) {
+  if (!sim.output.empty()) write_time_series_csv(sim.output, run.result);
+  if (sim.plots.empty()) return {};
+  const bool drift = run.drift.values.cols() > 0;
+  return write_simulation_plots(run.result, drift ? &run.drift : nullptr, sim.plots);
+}
+
+Vector6d largest_motion(const SimulationResult& result) {
+  Vector6d largest = Vector6d::Zero();
+  for (const auto& x : result.position) largest = largest.cwiseMax(x.cwiseAbs());
+  return largest;
+}
+
+Vector6d mean_drift_force(const SimulationRun& run) {
+  return run.drift.values.cols() > 0 ? Vector6d(run.drift.values.rowwise().mean())
+                                     : Vector6d::Zero();
+}
+
+nlohmann::json simulation_summary(const std::filesystem::path& file, const SimulationFile& sim,
+                                  const SimulationRun& run,
+                                  const std::vector<std::filesystem::path>& plots,
+                                  double wall_time_s) {
+  const auto& radiation = run.body.radiation;
+  std::vector<std::string> plot_names;
+  for (const auto& path : plots) plot_names.push_back(path.string());
+  return {{"file", file.string()},
+          {"output", sim.output.string()},
+          {"steps", run.result.steps},
+          {"time_step_s", sim.stepper.time_step},
+          {"largest_stable_step_s", run.result.stability.largest_stable_step},
+          {"memory_duration_s", run.memory.memory_duration},
+          {"radiation_states", radiation.size()},
+          {"radiation_model", "passive state space (band-pass terms, semi-definite weights)"},
+          {"fit_damping_error", radiation.worst_damping_error},
+          {"fit_added_mass_error", radiation.worst_added_mass_error},
+          {"passivity_margin", radiation.passivity_margin},
+          {"table_passivity_margin", radiation.table_passivity_margin},
+          {"kramers_kronig_error", six(run.memory.kramers_kronig_error)},
+          {"largest_motion", six(largest_motion(run.result))},
+          {"mean_drift_force", six(mean_drift_force(run))},
+          {"plots", plot_names},
+          {"wall_time_s", wall_time_s},
+          {"warnings", run.warnings}};
+}
+
+}  // namespace hydrobem::timedomain
