@@ -111,3 +111,5 @@ def test_bad_generator_input_is_an_input_error(generator, dimensions, field):
         assert raised.value.field == field
     else:
         assert "sphere" in str(raised.value)
+        with pytest.raises(hydrobem.InputError):
+            hydrobem.generator_dimensions(generator)

@@ -3,6 +3,10 @@ progress, Ctrl-C's path, and bad input."""
 
 import io
 import math
+import os
+import signal
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -166,6 +170,23 @@ def test_an_error_in_progress_stops_the_run_between_frequencies_writing_nothing(
         _hydrobem.solve_objects(stop, mesh=numpy_mesh(), omega=[0.6, 0.8, 1.0, 1.2],
                                 headings=[0.0], output=str(tmp_path / "out"))
     assert steps == [1]
+    assert not (tmp_path / "out").exists()
+
+
+def test_ctrl_c_during_a_solve_stops_it_between_frequencies_writing_nothing(tmp_path):
+    # SIGINT while the sweep runs without the GIL: seen at the next step, as `hydrobem solve`
+    # sees it (run_case's Cancellation), then KeyboardInterrupt; the output folder stays empty.
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    started = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            hydrobem.solve(mesh=hydrobem.generate_mesh("hemisphere", panels=400, symmetry=True),
+                           omega=np.linspace(0.3, 3.0, 60), headings=[0.0], output=tmp_path / "out",
+                           quiet=True, **BODY)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - started >= 0.5
     assert not (tmp_path / "out").exists()
 
 
