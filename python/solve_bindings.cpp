@@ -48,24 +48,17 @@ run::RunResult run_with_progress(const run::RunSpec& spec, const Progress& progr
   }
 }
 
-// The run's results: the dataset, what was solved and the files written.
-py::dict result_dict(const run::RunSpec& spec, const run::RunResult& r,
-                     const std::vector<std::filesystem::path>& files) {
+// The run's results: the dataset, and what the command line prints as warnings.
+py::dict result_dict(const run::RunResult& r) {
   py::list failed;
   for (const auto& f : r.failed) failed.append(py::make_tuple(f.omega, f.reason));
   py::list rao_failures;
   for (const auto& f : r.raos.failures) rao_failures.append(f.describe());
   py::dict out;
   out["dataset"] = dataset_data(r.database);
-  out["body_panels"] = r.body_panels;
-  out["lid_panels"] = r.lid_panels;
-  out["unknowns"] = r.unknowns;
   out["failed"] = failed;
   out["rao_failures"] = rao_failures;
   out["warnings"] = r.warnings;
-  out["sweep_time_s"] = r.solve_seconds;
-  out["files"] = files;
-  out["steps"] = spec.omega.size() + (spec.frequency_limits ? 2 : 0);
   return out;
 }
 
@@ -78,9 +71,8 @@ py::dict solve_spec(const run::RunSpec& spec, const Progress& progress, bool wri
     }
     throw NumericalError("no frequency could be solved" + reasons);
   }
-  std::vector<std::filesystem::path> files;
-  if (write) files = run::write_outputs(spec, result);
-  return result_dict(spec, result, files);
+  if (write) run::write_outputs(spec, result);
+  return result_dict(result);
 }
 
 // A run file or a WAMIT input set, as `hydrobem solve RUN [-o OUTPUT]` reads it.
@@ -110,7 +102,7 @@ run::RunSpec spec_from_objects(const py::kwargs& k) {
     return k.contains(key) ? py::object(k[key]) : py::object(py::none());
   };
   const auto has = [&](const char* key) { return !get(key).is_none(); };
-  spec.title = k.contains("title") ? k["title"].cast<std::string>() : "";
+  if (has("title")) spec.title = get("title").cast<std::string>();
   spec.mesh.given = get("mesh").cast<meshes::Mesh>();
   spec.mesh.use_symmetry = !has("symmetry") || get("symmetry").cast<bool>();
   spec.omega = get("omega").cast<std::vector<double>>();

@@ -16,7 +16,6 @@ hydrobem.NumericalError; warnings are issued as hydrobem.HydrobemWarning.
 """
 
 import json
-import math
 import sys
 import time
 import warnings
@@ -95,56 +94,65 @@ def _array(value, name, shape=None):
     return array
 
 
-def solve(run=None, *, mesh=None, omega=None, headings=None, depth=math.inf, rho=1025.0,
-          g=9.80665, mass=None, cog=None, gyration_radii=None, inertia=None,
-          external_damping=None, external_stiffness=None, quadratic_damping=None,
-          wave_amplitude=1.0, lid=True, limits=True, drift=False, symmetry=True,
-          hydrostatics="exact", field_points=None, field_velocities=False, output=None,
-          prefix="hydrobem", formats=None, title="", quiet=False, write=True):
+# Keyword arguments of solve() that describe a run, as a run file's keys do; None = the run
+# file's default. The arrays among them are checked here for their shape.
+_ARRAYS = {"cog": ("mass.cog", None), "gyration_radii": ("mass.gyration_radii", None),
+           "inertia": ("mass.inertia", (3, 3)),
+           "external_damping": ("damping.external", (6, 6)),
+           "external_stiffness": ("stiffness.external", (6, 6)),
+           "quadratic_damping": ("damping.quadratic", (6,)),
+           "field_points": ("field_points.points", None)}
+
+
+def solve(run=None, *, mesh=None, omega=None, headings=None, depth=None, rho=None, g=None,
+          mass=None, cog=None, gyration_radii=None, inertia=None, external_damping=None,
+          external_stiffness=None, quadratic_damping=None, wave_amplitude=None, lid=None,
+          limits=None, drift=None, symmetry=None, hydrostatics=None, field_points=None,
+          field_velocities=None, prefix=None, formats=None, title=None, output=None,
+          quiet=False, write=True):
     """The frequency-domain solve of `hydrobem solve`, as an xarray Dataset in Capytaine's layout
     (the variables, names and conventions of the .nc file the command line writes).
 
     Either `run`, a TOML run file or a WAMIT input set (case.pot, fnames.wam), solved and written
     as `hydrobem solve RUN [-o output]` does (write=False: nothing written); or Python objects,
-    with the run file's meaning and units: `mesh` (hydrobem.Mesh), `omega` (rad/s), `headings`
-    (deg, the propagation direction counter-clockwise from +x), `depth` (m, math.inf = deep),
-    rho, g, `mass` (kg, default rho V), `cog` (m), `gyration_radii` (m, about the COG) or
-    `inertia` (3x3 kg m^2 about the COG), 6x6 `external_damping` and `external_stiffness`,
-    6 `quadratic_damping` with `wave_amplitude` (m), `lid` (remove irregular frequencies),
-    `limits` (A(0), A(inf)), `drift` (mean drift), `symmetry` (solve on the mesh's symmetry
-    planes), `hydrostatics` ("exact" | "centroid"), `field_points` ((P, 3) m, z <= 0) and
+    with the run file's meaning, units and defaults (run/run_file.hpp): `mesh` (hydrobem.Mesh),
+    `omega` (rad/s), `headings` (deg, the propagation direction counter-clockwise from +x),
+    `depth` (m, math.inf = deep, the default), rho (1025), g (9.80665), `mass` (kg, default
+    rho V), `cog` (m), `gyration_radii` (m, about the COG) or `inertia` (3x3 kg m^2 about the
+    COG), 6x6 `external_damping` and `external_stiffness`, 6 `quadratic_damping` with
+    `wave_amplitude` (m, 1), `lid` (remove irregular frequencies, True), `limits` (A(0), A(inf),
+    True), `drift` (mean drift, False), `symmetry` (solve on the mesh's symmetry planes, True),
+    `hydrostatics` ("exact" | "centroid"), `field_points` ((P, 3) m, z <= 0) and
     `field_velocities`; files only when `output` (a folder) is given: `formats` (default all of
-    "wamit", "csv", "plots", "mesh", "netcdf") named `prefix`.*.
+    "wamit", "csv", "plots", "mesh", "netcdf") named `prefix` ("hydrobem"), with `title`.
 
     Progress is shown on a terminal unless `quiet`; Ctrl-C stops the solve between frequencies
     (KeyboardInterrupt, nothing written). Failed frequencies and the command line's warnings are
     HydrobemWarning; no frequency solved is a NumericalError, bad input an InputError.
     """
+    objects = {key: value for key, value in locals().items()
+               if key not in ("run", "output", "quiet", "write") and value is not None}
     progress = _Progress("frequency", quiet)
     try:
         if run is not None:
-            if mesh is not None or omega is not None or headings is not None:
-                raise _input_error("run", "give a run file or mesh, omega and headings, not both")
+            if objects:
+                raise _input_error("run", "a run file holds the whole run: give it without "
+                                   + ", ".join(sorted(objects)))
             result = _hydrobem.solve_file(str(run), None if output is None else str(output),
                                           progress, write)
         else:
-            if mesh is None or omega is None or headings is None:
-                raise _input_error("mesh", "without a run file, mesh, omega and headings are needed")
-            objects = dict(
-                mesh=mesh, omega=np.unique(_array(omega, "frequencies")).tolist(),
-                headings=_array(headings, "headings").ravel().tolist(), depth=float(depth),
-                rho=rho, g=g, mass=mass, cog=_array(cog, "mass.cog"),
-                gyration_radii=_array(gyration_radii, "mass.gyration_radii"),
-                inertia=_array(inertia, "mass.inertia", (3, 3)),
-                external_damping=_array(external_damping, "damping.external", (6, 6)),
-                external_stiffness=_array(external_stiffness, "stiffness.external", (6, 6)),
-                quadratic_damping=_array(quadratic_damping, "damping.quadratic", (6,)),
-                wave_amplitude=wave_amplitude, lid=lid, limits=limits, drift=drift,
-                symmetry=symmetry, hydrostatics=hydrostatics,
-                field_points=_array(field_points, "field_points.points"),
-                field_velocities=field_velocities,
-                output=None if output is None else str(output), prefix=prefix, formats=formats,
-                title=title)
+            for key in ("mesh", "omega", "headings"):
+                if key not in objects:
+                    raise _input_error("mesh" if key == "mesh" else
+                                       "frequencies" if key == "omega" else "headings",
+                                       "without a run file, mesh, omega and headings are needed")
+            objects["omega"] = np.unique(_array(omega, "frequencies")).tolist()
+            objects["headings"] = _array(headings, "headings").ravel().tolist()
+            for key, (field, shape) in _ARRAYS.items():
+                if key in objects:
+                    objects[key] = _array(objects[key], field, shape)
+            if output is not None:
+                objects["output"] = str(output)
             result = _hydrobem.solve_objects(progress, **objects)
     finally:
         progress.finish()
