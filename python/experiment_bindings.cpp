@@ -91,16 +91,23 @@ py::dict diagnose(const std::filesystem::path& folder,
   std::vector<std::string> warnings = experiment.warnings;
   warnings.insert(warnings.end(), ship.hydrodynamics->warnings.begin(),
                   ship.hydrodynamics->warnings.end());
+  // The progress is reported from the diagnosis's worker threads (one at a time), where no
+  // exception may escape: an error of the callback (a Ctrl-C among them) is raised at the end.
+  std::optional<py::error_already_set> raised;
   std::optional<diagnosis::Diagnosis> result;
   {
     const py::gil_scoped_release no_gil;
-    result.emplace(diagnosis::diagnose(experiment, ship, options,
-                                       [&](int done, int total, const std::string&) {
-                                         if (!progress) return;
-                                         const py::gil_scoped_acquire gil;
-                                         (*progress)(done, total);
-                                       }));
+    result.emplace(diagnosis::diagnose(
+        experiment, ship, options, [&](int done, int total, const std::string&) {
+          const py::gil_scoped_acquire gil;
+          try {
+            if (progress && !raised) (*progress)(done, total);
+          } catch (py::error_already_set& error) {
+            raised.emplace(std::move(error));
+          }
+        }));
   }
+  if (raised) throw std::move(*raised);
   warnings.insert(warnings.end(), result->warnings.begin(), result->warnings.end());
   std::vector<std::filesystem::path> files;
   if (report) files = diagnosis::write_report(*result, experiment, ship, *report, options);

@@ -209,7 +209,8 @@ def diagnose(experiment, *, causes=None, max_causes=None, tables=None, gauge=Non
     """`hydrobem diagnose EXPERIMENT/` on an experiment folder: the dict of its --json report
     (docs/diagnosis.md). `causes` (names), `max_causes`, `tables` (a WAMIT prefix instead of the
     experiment's), `gauge`, `heading` (deg) and `report` (a folder for report.md, the plots and
-    the extended model) as the command line's options; progress on a terminal unless quiet."""
+    the extended model) as the command line's options; progress on a terminal unless quiet (a
+    Ctrl-C is raised when the diagnosis ends: it cannot be stopped half-way)."""
     progress = _Progress("diagnosis step", quiet)
     try:
         r = _hydrobem.diagnose(str(experiment), None if causes is None else list(causes),

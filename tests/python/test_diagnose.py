@@ -81,3 +81,14 @@ def test_bad_options_and_a_missing_folder_are_input_errors(experiment, tmp_path)
     with pytest.raises(hydrobem.InputError) as raised:
         hydrobem.diagnose(tmp_path / "no-such-experiment")
     assert "no-such-experiment" in str(raised.value)
+
+
+def test_an_error_in_progress_comes_out_after_the_diagnosis_without_crashing(experiment):
+    # The progress is reported from worker threads; the callback's error is raised at the end.
+    from hydrobem import _hydrobem
+
+    def fail(done, total):
+        raise RuntimeError("stop")
+
+    with pytest.raises(RuntimeError, match="stop"):
+        _hydrobem.diagnose(str(experiment), CAUSES, 1, None, None, None, None, fail)

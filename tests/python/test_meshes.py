@@ -52,6 +52,10 @@ def test_file_round_trip_keeps_the_mesh(tmp_path):
     assert len(back) == len(mesh)
     np.testing.assert_allclose(back.vertices[back.panels], mesh.vertices[mesh.panels], atol=1e-9)
     assert back.source.endswith("cube.gdf")
+    with pytest.raises(hydrobem.InputError) as raised:  # a format no extension names
+        mesh.write(tmp_path / "cube.xyz")
+    assert raised.value.file.endswith("cube.xyz")
+    assert not (tmp_path / "cube.xyz").exists()
 
 
 def test_read_mesh_of_a_data_file_matches_the_command_line(data):
