@@ -18,6 +18,7 @@
 #include "experiments/ship_model.hpp"
 #include "python/bindings.hpp"
 #include "python/conversions.hpp"
+#include "rao/capytaine_layout.hpp"
 #include "timedomain/simulation_file.hpp"
 #include "timedomain/simulation_run.hpp"
 #include "timedomain/simulation_summary.hpp"
@@ -52,6 +53,9 @@ py::dict simulate(const std::filesystem::path& file) {
       r.time.data(), static_cast<Eigen::Index>(r.time.size())));
   out["position"] = matrix_array(by_sample(r.position));
   out["velocity"] = matrix_array(by_sample(r.velocity));
+  std::vector<std::string> dofs;
+  for (std::size_t mode = 0; mode < 6; ++mode) dofs.push_back(rao::dof_label(mode));
+  out["dofs"] = dofs;  // named as in the frequency-domain Dataset
   out["channel_names"] = r.channel_names;
   out["channels"] = matrix_array(r.channels);
   if (run->drift.values.cols() > 0) {

@@ -174,9 +174,6 @@ def read_netcdf(path):
     return to_xarray(_hydrobem.read_netcdf_data(str(path)))
 
 
-_DOFS = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
-
-
 def simulate(file):
     """The time-domain stepper on a simulation file, as `hydrobem simulate FILE` runs it (its
     [output] CSV and plots written). Returns (series, summary): series an xarray Dataset of
@@ -193,7 +190,7 @@ def simulate(file):
             "velocity": (("time", "dof"), r["velocity"], {"units": "m/s, rad/s"}),
             "channels": (("time", "channel"), r["channels"], {"units": "N"}),
         },
-        coords={"time": ("time", r["time"], {"units": "s"}), "dof": _DOFS,
+        coords={"time": ("time", r["time"], {"units": "s"}), "dof": r["dofs"],
                 "channel": list(r["channel_names"])})
     if "drift_force" in r:
         steps = r["drift_force"].shape[0]

@@ -38,6 +38,7 @@ def test_series_and_summary_are_the_command_lines(tmp_path, data):
     assert list(series.channel.values) == \
         (tmp_path / "regular.csv").read_text().splitlines()[0].split(",")[13:]
     np.testing.assert_allclose(series.channels, table[:, 13:], rtol=1e-8)
+    assert list(series.dof.values) == ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"]
     np.testing.assert_allclose(np.abs(series.position).max("time"), summary["largest_motion"])
     assert summary["plots"] and all((tmp_path / p).exists() for p in summary["plots"])
 
