@@ -13,8 +13,7 @@
 
 #include "apps/command_registry.hpp"
 #include "apps/output.hpp"
-#include "apps/run_file.hpp"
-#include "apps/run_pipeline.hpp"
+#include "run/run_pipeline.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "core/text_reader.hpp"
@@ -85,20 +84,6 @@ void print_summary(const diagnosis::Diagnosis& d) {
   std::cout << "\n";
 }
 
-// [ship] run = "ship.toml" without length_m, beam_m and draft_m: the passing-ship suction takes
-// the main dimensions of the run file's wetted hull (meshes::wetted_main_dimensions), as the
-// spec allows ("the suction needs them or a run file"); the report says where they came from.
-void dimensions_from_run_file(experiments::Experiment& experiment) {
-  experiments::ShipDescription& ship = experiment.ship;
-  if (!ship.run_file || (ship.length && ship.beam && ship.draft)) return;
-  const meshes::MainDimensions d = wetted_main_dimensions(build_mesh(read_run_file(*ship.run_file)).mesh);
-  if (!(d.length > 0.0 && d.beam > 0.0 && d.draft > 0.0)) return;
-  if (!ship.length) ship.length = d.length;
-  if (!ship.beam) ship.beam = d.beam;
-  if (!ship.draft) ship.draft = d.draft;
-  ship.dimensions_source = "the wetted hull of its run file " + ship.run_file->string();
-}
-
 void run_diagnose(const DiagnoseArguments& args) {
   diagnosis::DiagnosisOptions options;
   if (!args.causes.empty()) options.candidates = parse_causes(args.causes);
@@ -107,7 +92,12 @@ void run_diagnose(const DiagnoseArguments& args) {
   options.heading_deg = args.heading;
   options.validate();
   experiments::Experiment experiment = experiments::load_experiment(args.experiment);
-  dimensions_from_run_file(experiment);
+  // [ship] run = "ship.toml" without length_m, beam_m and draft_m: the suction takes the run
+  // file's wetted hull (the spec: "the suction needs them or a run file").
+  if (experiment.ship.run_file) {
+    const meshes::MainDimensions d = run::run_file_main_dimensions(*experiment.ship.run_file);
+    experiment.ship.take_missing_dimensions(d.length, d.beam, d.draft, "the wetted hull of its run file " + experiment.ship.run_file->string());
+  }
   const experiments::ShipModel ship = experiments::ship_model_from_experiment(
       experiment, args.tables.empty() ? std::nullopt : std::optional<std::filesystem::path>(args.tables));
   for (const auto& w : experiment.warnings) print_warning(w);

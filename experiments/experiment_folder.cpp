@@ -131,4 +131,12 @@ Experiment load_experiment(const std::filesystem::path& folder) {
   return e;
 }
 
+void ShipDescription::take_missing_dimensions(double l, double b, double t, const std::string& source) {
+  if ((length && beam && draft) || !(l > 0.0 && b > 0.0 && t > 0.0)) return;
+  if (!length) length = l;
+  if (!beam) beam = b;
+  if (!draft) draft = t;
+  dimensions_source = source;
+}
+
 }  // namespace hydrobem::experiments

@@ -84,8 +84,12 @@ struct ShipDescription {
   // extra keys): the passing-ship suction needs the hull's size.
   std::optional<double> length, beam, draft;                    // m
   // Where length, beam and draft came from when [ship] does not state them (the caller fills
-  // them, e.g. from the run file's mesh: `hydrobem diagnose`); empty when stated.
+  // them, e.g. from the run file's mesh: `hydrobem diagnose`, run::run_file_main_dimensions);
+  // empty when stated.
   std::string dimensions_source;
+  // Fills the main dimensions [ship] left out with these (m, all > 0), `source` saying where they
+  // came from; nothing when all three are stated or a value is not positive.
+  void take_missing_dimensions(double l, double b, double t, const std::string& source);
 };
 
 struct DecayTest {
