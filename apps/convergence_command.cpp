@@ -83,7 +83,7 @@ Study run_study(const RunSpec& base, const std::vector<std::size_t>& requested, 
   Study study;
   for (std::size_t k = 0; k < requested.size(); ++k) {
     RunSpec spec = base;
-    spec.mesh.panels = requested[k];
+    spec.bodies.front().mesh.panels = requested[k];
     const std::string label = "mesh " + std::to_string(k + 1) + " of " +
                               std::to_string(requested.size()) + " (" +
                               std::to_string(requested[k]) + " panels): frequency";
@@ -218,7 +218,10 @@ void write_plot(const Study& study, const std::filesystem::path& path) {
 
 void run_convergence(const ConvergenceArguments& args) {
   RunSpec spec = read_run_file(args.run);
-  if (!spec.mesh.generator) {
+  if (spec.bodies.size() != 1) {
+    throw InputError(args.run, 0, "bodies", "a convergence study is made for one body");
+  }
+  if (!spec.bodies.front().mesh.generator) {
     throw InputError(args.run, 0, "mesh.generator",
                      "a convergence study needs a generator mesh (its panel count is varied)");
   }

@@ -46,6 +46,10 @@ OutputFormat output_format_from_string(std::string_view text) {
                    "\"" + std::string(text) + "\" is not one of wamit, csv, plots, mesh, netcdf");
 }
 
+bool BodySpec::is_fixed() const {
+  return std::find(fixed.begin(), fixed.end(), false) == fixed.end();
+}
+
 bool RunSpec::wants(OutputFormat format) const {
   return std::find(formats.begin(), formats.end(), format) != formats.end();
 }
@@ -114,45 +118,60 @@ std::vector<std::string_view> dimensions_of(meshes::GeneratorKind kind) {
   return {};
 }
 
-void read_mesh(const TomlReader& r, const toml::table& root, RunSpec& spec) {
-  const toml::table& t = r.required_table(root, "", "mesh", "the run file needs a [mesh] table with file or generator");
-  r.only_keys(t, "mesh",
-              {"file", "generator", "panels", "symmetry", "transform", "radius", "draft", "length",
-               "beam", "block_coefficient", "bilge_radius", "bow_length", "stern_length",
-               "stern_fullness"});
-  auto& d = spec.mesh.dimensions;
+// The mesh keys of [mesh] or of one [[bodies]] table `t` (named `prefix`); `extra` are the other
+// keys the table may hold.
+void read_mesh(const TomlReader& r, const toml::table& t, const std::string& prefix,
+               std::initializer_list<std::string_view> extra, MeshSpec& mesh) {
+  for (const auto& [key, node] : t) {
+    static constexpr std::string_view kMeshKeys[] = {
+        "file", "generator", "panels", "symmetry", "radius", "draft", "length", "beam",
+        "block_coefficient", "bilge_radius", "bow_length", "stern_length", "stern_fullness"};
+    const std::string_view k = key.str();
+    if (std::find(std::begin(kMeshKeys), std::end(kMeshKeys), k) != std::end(kMeshKeys)) continue;
+    if (std::find(extra.begin(), extra.end(), k) != extra.end()) continue;
+    std::string expected;
+    for (std::string_view e : kMeshKeys) expected += std::string(expected.empty() ? "" : ", ") + std::string(e);
+    for (std::string_view e : extra) expected += ", " + std::string(e);
+    r.fail(node, TomlReader::dotted(prefix, k), "unknown key (expected one of: " + expected + ")");
+  }
+  auto& d = mesh.dimensions;
   const std::pair<std::string_view, std::optional<double>*> dimensions[] = {
       {"radius", &d.radius}, {"draft", &d.draft}, {"length", &d.length}, {"beam", &d.beam},
       {"block_coefficient", &d.block_coefficient}, {"bilge_radius", &d.bilge_radius},
       {"bow_length", &d.bow_length}, {"stern_length", &d.stern_length},
       {"stern_fullness", &d.stern_fullness}};
   const bool has_file = t.get("file") != nullptr;
-  spec.mesh.generator = r.choice(t, "mesh", "generator", &meshes::generator_kind_from_string);
-  if (has_file == spec.mesh.generator.has_value()) r.fail(t, "mesh", "give exactly one of file and generator");
+  mesh.generator = r.choice(t, prefix, "generator", &meshes::generator_kind_from_string);
+  if (has_file == mesh.generator.has_value()) r.fail(t, prefix, "give exactly one of file and generator");
   if (has_file) {
-    spec.mesh.file = r.existing_file(t, "mesh", "file");
+    mesh.file = r.existing_file(t, prefix, "file");
     for (const auto& [key, target] : dimensions) {
-      if (t.get(key)) r.fail(*t.get(key), "mesh." + std::string(key), "applies to a generator only");
+      if (t.get(key)) r.fail(*t.get(key), TomlReader::dotted(prefix, key), "applies to a generator only");
     }
-    if (t.get("panels")) r.fail(*t.get("panels"), "mesh.panels", "applies to a generator only");
+    if (t.get("panels")) r.fail(*t.get("panels"), TomlReader::dotted(prefix, "panels"), "applies to a generator only");
   } else {
-    if (const auto panels = r.count(t, "mesh", "panels")) spec.mesh.panels = *panels;
-    const std::vector<std::string_view> allowed = dimensions_of(*spec.mesh.generator);
+    if (const auto panels = r.count(t, prefix, "panels")) mesh.panels = *panels;
+    const std::vector<std::string_view> allowed = dimensions_of(*mesh.generator);
     for (const auto& [key, target] : dimensions) {
-      const auto value = r.number(t, "mesh", key);
+      const auto value = r.number(t, prefix, key);
       if (!value) continue;
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        r.fail(*t.get(key), "mesh." + std::string(key),
-               "is not a dimension of the " + *r.text(t, "mesh", "generator") + " generator");
+        r.fail(*t.get(key), TomlReader::dotted(prefix, key),
+               "is not a dimension of the " + *r.text(t, prefix, "generator") + " generator");
       }
-      if (!(*value > 0.0) && key != "bilge_radius") r.fail(*t.get(key), "mesh." + std::string(key), "must be > 0");
+      if (!(*value > 0.0) && key != "bilge_radius") r.fail(*t.get(key), TomlReader::dotted(prefix, key), "must be > 0");
       *target = value;
     }
   }
-  if (const auto symmetry = r.boolean(t, "mesh", "symmetry")) spec.mesh.use_symmetry = *symmetry;
+  if (const auto symmetry = r.boolean(t, prefix, "symmetry")) mesh.use_symmetry = *symmetry;
+}
+
+void read_single_mesh(const TomlReader& r, const toml::table& root, BodySpec& body) {
+  const toml::table& t = r.required_table(root, "", "mesh", "the run file needs a [mesh] table (or [[bodies]]) with file or generator");
+  read_mesh(r, t, "mesh", {"transform"}, body.mesh);
   if (const toml::table* tr = r.table(t, "mesh", "transform")) {
     r.only_keys(*tr, "mesh.transform", {"heel_deg", "trim_deg", "translate"});
-    auto& transform = spec.mesh.transform;
+    auto& transform = body.mesh.transform;
     transform.heel_deg = r.number(*tr, "mesh.transform", "heel_deg").value_or(transform.heel_deg);
     transform.trim_deg = r.number(*tr, "mesh.transform", "trim_deg").value_or(transform.trim_deg);
     if (const auto v = r.vector<3>(*tr, "mesh.transform", "translate")) transform.translation = *v;
@@ -199,37 +218,153 @@ void read_headings(const TomlReader& r, const toml::table& root, RunSpec& spec) 
   }
 }
 
-void read_mass(const TomlReader& r, const toml::table& root, RunSpec& spec) {
-  const toml::table* t = r.table(root, "", "mass");
+// [mass] of the one body, or [bodies.mass] of one of several: `prefix` names the table holding it.
+void read_mass(const TomlReader& r, const toml::table& parent, const std::string& prefix,
+               MassSpec& mass) {
+  const toml::table* t = r.table(parent, prefix, "mass");
   if (!t) return;
-  r.only_keys(*t, "mass", {"mass", "cog", "gyration_radii", "inertia"});
-  spec.mass.mass = r.positive(*t, "mass", "mass", "kg");
-  spec.mass.cog = r.vector<3>(*t, "mass", "cog");
-  spec.mass.gyration_radii = r.vector<3>(*t, "mass", "gyration_radii");
-  if (spec.mass.gyration_radii && spec.mass.gyration_radii->minCoeff() < 0.0) {
-    r.fail(*t->get("gyration_radii"), "mass.gyration_radii", "must be >= 0 m");
+  const std::string at = TomlReader::dotted(prefix, "mass");
+  r.only_keys(*t, at, {"mass", "cog", "gyration_radii", "inertia"});
+  mass.mass = r.positive(*t, at, "mass", "kg");
+  mass.cog = r.vector<3>(*t, at, "cog");
+  mass.gyration_radii = r.vector<3>(*t, at, "gyration_radii");
+  if (mass.gyration_radii && mass.gyration_radii->minCoeff() < 0.0) {
+    r.fail(*t->get("gyration_radii"), at + ".gyration_radii", "must be >= 0 m");
   }
-  if (const auto inertia = r.matrix(*t, "mass", "inertia", 3, 3)) {
-    if (spec.mass.gyration_radii) {
-      r.fail(*t->get("inertia"), "mass.inertia", "give either gyration_radii or inertia, not both");
+  if (const auto inertia = r.matrix(*t, at, "inertia", 3, 3)) {
+    if (mass.gyration_radii) {
+      r.fail(*t->get("inertia"), at + ".inertia", "give either gyration_radii or inertia, not both");
     }
-    spec.mass.inertia = *inertia;
+    mass.inertia = *inertia;
   }
 }
 
-void read_damping_and_stiffness(const TomlReader& r, const toml::table& root, RunSpec& spec) {
-  if (const toml::table* t = r.table(root, "", "damping")) {
-    r.only_keys(*t, "damping", {"external", "quadratic", "wave_amplitude"});
-    if (auto m = r.matrix(*t, "damping", "external", 6, 6)) spec.external_damping = *m;
-    if (auto q = r.vector<6>(*t, "damping", "quadratic")) {
-      if (q->minCoeff() < 0.0) r.fail(*t->get("quadratic"), "damping.quadratic", "must be >= 0");
-      spec.quadratic_damping = *q;
+// [damping] and [stiffness] of the one body (with the run's wave_amplitude), or of one of several
+// bodies ([bodies.damping], [bodies.stiffness]; the wave amplitude stays in the root [damping]).
+void read_damping_and_stiffness(const TomlReader& r, const toml::table& parent,
+                                const std::string& prefix, BodySpec& body, RunSpec* spec) {
+  const std::string at = TomlReader::dotted(prefix, "damping");
+  if (const toml::table* t = r.table(parent, prefix, "damping")) {
+    if (spec) {
+      r.only_keys(*t, at, {"external", "quadratic", "wave_amplitude"});
+    } else {
+      r.only_keys(*t, at, {"external", "quadratic"});
     }
+    if (auto m = r.matrix(*t, at, "external", 6, 6)) body.external_damping = *m;
+    if (auto q = r.vector<6>(*t, at, "quadratic")) {
+      if (q->minCoeff() < 0.0) r.fail(*t->get("quadratic"), at + ".quadratic", "must be >= 0");
+      body.quadratic_damping = *q;
+    }
+    if (spec) {
+      spec->wave_amplitude = r.positive(*t, at, "wave_amplitude", "m").value_or(spec->wave_amplitude);
+    }
+  }
+  if (const toml::table* t = r.table(parent, prefix, "stiffness")) {
+    const std::string st = TomlReader::dotted(prefix, "stiffness");
+    r.only_keys(*t, st, {"external"});
+    if (auto m = r.matrix(*t, st, "external", 6, 6)) body.external_stiffness = *m;
+  }
+}
+
+// [[bodies]]: each body's mesh, placement, modes and mass properties (run_file.hpp). With them,
+// the root may hold no [mesh], [mass] or [stiffness], and [damping] only wave_amplitude.
+void read_bodies(const TomlReader& r, const toml::table& root, RunSpec& spec) {
+  for (const char* single : {"mesh", "mass", "stiffness"}) {
+    if (const toml::node* node = root.get(single)) {
+      r.fail(*node, single,
+             "give each body's in [[bodies]] (a [" + std::string(single) +
+                 "] table is for a run of one body)");
+    }
+  }
+  if (const toml::table* t = r.table(root, "", "damping")) {
+    r.only_keys(*t, "damping", {"wave_amplitude"});
     spec.wave_amplitude = r.positive(*t, "damping", "wave_amplitude", "m").value_or(spec.wave_amplitude);
   }
-  if (const toml::table* t = r.table(root, "", "stiffness")) {
-    r.only_keys(*t, "stiffness", {"external"});
-    if (auto m = r.matrix(*t, "stiffness", "external", 6, 6)) spec.external_stiffness = *m;
+  const std::vector<const toml::table*> tables = r.tables(root, "", "bodies");
+  for (std::size_t b = 0; b < tables.size(); ++b) {
+    const toml::table& t = *tables[b];
+    BodySpec body;
+    body.key = "bodies[" + std::to_string(b + 1) + "]";
+    read_mesh(r, t, body.key, {"name", "xbody", "phibody", "modes", "mass", "damping", "stiffness"},
+              body.mesh);
+    body.name = r.text(t, body.key, "name").value_or("body" + std::to_string(b + 1));
+    if (body.name.empty() || body.name.find_first_of(" \t/+") != std::string::npos) {
+      r.fail(t.get("name") ? *t.get("name") : t, body.key + ".name",
+             "must be a non-empty name without blanks, '/' or '+'");
+    }
+    for (const BodySpec& other : spec.bodies) {
+      if (other.name == body.name) {
+        r.fail(t.get("name") ? *t.get("name") : t, body.key + ".name",
+               "\"" + body.name + "\" is the name of " + other.key + " as well");
+      }
+    }
+    rao::BodyFrame frame;
+    if (const auto x = r.vector<3>(t, body.key, "xbody")) frame.origin = *x;
+    frame.heading_deg = r.number(t, body.key, "phibody").value_or(0.0);
+    body.mesh.body_frame = frame;
+    body.mesh.position_key = body.key + ".xbody";
+    if (const auto modes = r.numbers(t, body.key, "modes", 6)) {
+      for (std::size_t j = 0; j < 6; ++j) {
+        const double m = (*modes)[j];
+        if (m != 0.0 && m != 1.0) {
+          r.fail(*t.get("modes"), body.key + ".modes",
+                 "each entry is 1 (free) or 0 (held), as WAMIT's IMODE");
+        }
+        body.fixed[j] = m == 0.0;
+      }
+    }
+    read_mass(r, t, body.key, body.mass);
+    read_damping_and_stiffness(r, t, body.key, body, nullptr);
+    spec.bodies.push_back(std::move(body));
+  }
+}
+
+// A body named in a connection: its name or its 1-based number.
+std::size_t body_index(const TomlReader& r, const toml::node& node, const std::string& key,
+                       const RunSpec& spec) {
+  if (const auto number = node.value_exact<int64_t>()) {
+    if (*number >= 1 && static_cast<std::size_t>(*number) <= spec.bodies.size()) {
+      return static_cast<std::size_t>(*number - 1);
+    }
+    r.fail(node, key, "body " + std::to_string(*number) + " does not exist (the run has " +
+                          std::to_string(spec.bodies.size()) + ")");
+  }
+  if (const auto name = node.value_exact<std::string>()) {
+    for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+      if (spec.bodies[b].name == *name) return b;
+    }
+    r.fail(node, key, "no body is named \"" + *name + "\"");
+  }
+  r.fail(node, key, "names a body by its name or its 1-based number");
+}
+
+// [[connections]]: a spring and a damper between a point of each of two bodies.
+void read_connections(const TomlReader& r, const toml::table& root, RunSpec& spec) {
+  const std::vector<const toml::table*> tables = r.tables(root, "", "connections");
+  if (!tables.empty() && spec.bodies.size() < 2) {
+    r.fail(*tables.front(), "connections", "join bodies given as [[bodies]] (two or more)");
+  }
+  for (std::size_t c = 0; c < tables.size(); ++c) {
+    const toml::table& t = *tables[c];
+    const std::string key = "connections[" + std::to_string(c + 1) + "]";
+    r.only_keys(t, key, {"bodies", "points", "axis", "stiffness", "damping"});
+    rao::BodyConnection connection;
+    const toml::node* bodies = t.get("bodies");
+    const toml::array* pair = bodies ? bodies->as_array() : nullptr;
+    if (!pair || pair->size() != 2) {
+      r.fail(bodies ? *bodies : t, key + ".bodies", "is required: the two bodies it joins, [a, b]");
+    }
+    connection.body_a = body_index(r, *pair->get(0), key + ".bodies", spec);
+    connection.body_b = body_index(r, *pair->get(1), key + ".bodies", spec);
+    const auto points = r.matrix(t, key, "points", 2, 3);
+    if (!points) r.fail(t, key + ".points", "is required: [[x, y, z], [x, y, z]], one point per body");
+    connection.point_a = points->row(0).transpose();
+    connection.point_b = points->row(1).transpose();
+    if (const auto axis = r.vector<3>(t, key, "axis")) connection.axis = *axis;
+    connection.stiffness = r.number(t, key, "stiffness").value_or(0.0);
+    connection.damping = r.number(t, key, "damping").value_or(0.0);
+    r.checked(t, key, [&] { connection.validate(spec.bodies.size()); });
+    spec.connections.push_back(connection);
   }
 }
 
@@ -290,19 +425,34 @@ RunSpec read_run_file(const std::filesystem::path& path) {
   const TomlReader r(path);
   const toml::table& root = r.root();
   r.only_keys(root, "",
-              {"title", "mesh", "environment", "frequencies", "headings", "mass", "damping",
-               "stiffness", "solver", "output", "field_points"});
+              {"title", "mesh", "bodies", "connections", "environment", "frequencies", "headings",
+               "mass", "damping", "stiffness", "solver", "output", "field_points"});
   RunSpec spec;
   spec.source = path;
   spec.title = r.text(root, "", "title").value_or("");
-  read_mesh(r, root, spec);
+  if (root.get("bodies")) {
+    read_bodies(r, root, spec);
+  } else {
+    BodySpec body;
+    read_single_mesh(r, root, body);
+    read_mass(r, root, "", body.mass);
+    read_damping_and_stiffness(r, root, "", body, &spec);
+    spec.bodies.push_back(std::move(body));
+  }
+  read_connections(r, root, spec);
   read_environment(r, root, spec);
   read_frequencies(r, root, spec);
   read_headings(r, root, spec);
-  read_mass(r, root, spec);
-  read_damping_and_stiffness(r, root, spec);
   read_solver_and_output(r, root, spec);
   read_field_points(r, root, spec);
+  if (spec.bodies.size() > 1) {
+    // Derived for one body's six modes (panel/mean_drift.hpp, panel/field_points.hpp).
+    const toml::table* solver = r.table(root, "", "solver");
+    if (spec.mean_drift) r.fail(*solver->get("drift"), "solver.drift", "is computed for one body only, not for several");
+    if (const toml::table* points = r.table(root, "", "field_points")) {
+      r.fail(*points, "field_points", "are computed for one body only, not for several");
+    }
+  }
   return spec;
 }
 

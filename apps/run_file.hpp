@@ -26,6 +26,9 @@
 //   [solver]       lid = true (remove irregular frequencies), limits = true (A(0) and A(inf)),
 //                  hydrostatics = "exact" | "centroid" (meshes/hydrostatics.hpp),
 //                  drift = false (mean drift, far and near field: panel/mean_drift.hpp; WAMIT .8 .9)
+//   [[bodies]]     several bodies solved together instead of [mesh], [mass], [damping] external
+//                  and quadratic, and [stiffness] (below); [damping] may keep wave_amplitude
+//   [[connections]] linear springs and dampers between two bodies (rao/body_connections.hpp)
 //   [field_points] points = [[x, y, z], ...] (m, z <= 0): pressure and elevation there, written
 //                  to <prefix>_field_points.csv (panel/field_points.hpp, rao/field_point_csv.hpp);
 //                  velocities = false: also the fluid velocity there, from the source formulation
@@ -33,8 +36,26 @@
 //   [output]       folder = "results" (relative to the run file), prefix (default: run file stem),
 //                  formats = ["wamit", "csv", "plots", "mesh", "netcdf"] (default: all of them)
 //
+// Several bodies (WAMIT's NBODY > 1; each body's modes 6b + 1 .. 6b + 6 in the outputs, about its
+// own origin in its own axes, as WAMIT writes them):
+//   [[bodies]]     name = "float" (default "body1", "body2", ...; unique), file OR generator
+//                  with panels and dimensions as in [mesh], symmetry (the planes are used only
+//                  when every placed body keeps them), in the body's own coordinates
+//   xbody = [x, y, z]   the body origin in global coordinates (m; WAMIT's XBODY(1-3))
+//   phibody = 0.0       its x axis from the global X axis (deg; WAMIT's XBODY(4), PHIBODY)
+//   modes = [1, 1, 1, 1, 1, 1]  WAMIT's IMODE: 0 holds the body in that mode; all 0 is a fixed
+//                  body (a quay wall, a neighbour held still), which needs no mass
+//   [bodies.mass]  as [mass], in the body's own coordinates
+//   [bodies.damping] external = 6x6, quadratic = [6];  [bodies.stiffness] external = 6x6
+//   Each body gets its own lid ([solver] lid). The mean drift and field points are for one body.
+//   [[connections]] bodies = ["float", "spar"] (names or 1-based numbers), points = [[x, y, z],
+//                  [x, y, z]] (m, each in its own body's coordinates), stiffness = k (N/m),
+//                  damping = c (N s/m), axis = [ex, ey, ez] (global axes; left out: every
+//                  direction), as WEC-Sim's translational PTO
+//
 // Every problem is an InputError naming the run file, the line of the key and the dotted key:
 // unknown keys, wrong types, out-of-range values, a missing mesh file.
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <limits>
@@ -49,6 +70,7 @@
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mass_properties.hpp"
 #include "meshes/mesh_operations.hpp"
+#include "rao/body_connections.hpp"
 #include "rao/body_frame.hpp"
 #include "rao/wamit_writer.hpp"
 
@@ -98,19 +120,34 @@ struct MassSpec {
   std::optional<Eigen::MatrixXd> mass_matrix;   // a full 6x6 (WAMIT .frc IALTFRC = 2), about O
 };
 
+// One body of the run: its mesh and placement, the modes it may move in, its mass properties
+// and its external matrices (about the body origin, in body axes when placed by a body frame).
+struct BodySpec {
+  std::string name;  // [[bodies]] name; "" for the one body of [mesh] or of a one-body .pot
+  // Where it was given, named in errors: "mesh", "bodies[2]" (1-based), "body 2" (a .pot).
+  std::string key = "mesh";
+  MeshSpec mesh;
+  MassSpec mass;
+  std::array<bool, 6> fixed{};         // WAMIT IMODE = 0: held in that mode
+  Eigen::MatrixXd external_damping;    // 6x6 or empty
+  Eigen::MatrixXd external_stiffness;  // 6x6 or empty
+  Eigen::VectorXd quadratic_damping;   // 6 or empty
+  bool is_fixed() const;  // every mode held
+};
+
 struct RunSpec {
   std::filesystem::path source;  // the run file ("" when built from a WAMIT input set)
   std::string title;
-  MeshSpec mesh;
+  std::vector<BodySpec> bodies;  // one ([mesh]) or several ([[bodies]], NBODY > 1)
+  std::vector<rao::BodyConnection> connections;  // between bodies ([[connections]])
+  // External matrices coupling bodies (6N x 6N, zero diagonal blocks; or empty): the blocks
+  // between two bodies of a WAMIT .frc's EXDAMP and EXSTIF.
+  Eigen::MatrixXd coupling_damping, coupling_stiffness;
   double depth = std::numeric_limits<double>::infinity();  // m; inf = deep water
   double rho = 1025.0;
   double g = 9.80665;
   std::vector<double> omega;         // rad/s, ascending, distinct, > 0
   std::vector<double> headings_deg;  // in [-360, 360]
-  MassSpec mass;
-  Eigen::MatrixXd external_damping;    // 6x6 or empty
-  Eigen::MatrixXd external_stiffness;  // 6x6 or empty
-  Eigen::VectorXd quadratic_damping;   // 6 or empty
   double wave_amplitude = 1.0;         // m
   bool remove_irregular_frequencies = true;
   bool frequency_limits = true;

@@ -52,6 +52,43 @@ void apply_output_switches(const rao::ForceControl& frc, const fs::path& file, R
   }
 }
 
+// The .frc's mass properties and external matrices, one block per body (rao/wamit_inputs.hpp):
+// form 1 gives each body's VCG and radii of gyration about its origin (mass rho V); form 2 the
+// XCG of each and 6 NBODY square matrices, whose diagonal blocks belong to the bodies and whose
+// blocks between two bodies couple them (a mass coupling two bodies is no rigid body's: refused).
+void apply_force_control(const rao::ForceControl& frc, const fs::path& file, RunSpec& spec) {
+  apply_output_switches(frc, file, spec);
+  if (frc.rho) spec.rho = *frc.rho;
+  const auto n = static_cast<Eigen::Index>(6 * spec.bodies.size());
+  const auto off_diagonal = [&](const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd coupling = m;
+    for (Eigen::Index b = 0; b < n; b += 6) coupling.block<6, 6>(b, b).setZero();
+    return coupling;
+  };
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    BodySpec& body = spec.bodies[b];
+    const rao::ForceControl::BodyBlock& block = frc.per_body.at(b);
+    const auto at = static_cast<Eigen::Index>(6 * b);
+    if (frc.layout == rao::FrcLayout::GyrationRadii) {
+      body.mass.cog = Eigen::Vector3d(0.0, 0.0, block.vcg);
+      body.mass.radii_about_origin = block.radii_of_gyration;
+      continue;
+    }
+    body.mass.cog = block.center_of_gravity;
+    if (frc.mass) body.mass.mass_matrix = frc.mass->block<6, 6>(at, at);
+    if (frc.external_damping) body.external_damping = frc.external_damping->block<6, 6>(at, at);
+    if (frc.external_stiffness) body.external_stiffness = frc.external_stiffness->block<6, 6>(at, at);
+  }
+  if (frc.layout == rao::FrcLayout::MassMatrices && spec.bodies.size() > 1) {
+    if (frc.mass && !off_diagonal(*frc.mass).isZero(0.0)) {
+      throw InputError(file.string(), 0, "EXMASS",
+                       "couples two bodies' modes: each body's mass is its own 6 x 6 block");
+    }
+    if (frc.external_damping) spec.coupling_damping = off_diagonal(*frc.external_damping);
+    if (frc.external_stiffness) spec.coupling_stiffness = off_diagonal(*frc.external_stiffness);
+  }
+}
+
 }  // namespace
 
 bool is_wamit_input(const fs::path& path) {
@@ -67,9 +104,6 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   const auto reject = [&](const std::string& field, const std::string& message) {
     throw InputError(pot_file, 0, field, message);
   };
-  if (pot.bodies.size() != 1) {
-    reject("NBODY", std::to_string(pot.bodies.size()) + " bodies: hydrobem runs one body");
-  }
   if (p.ilowhi != 0) {
     reject("ILOWHI", "higher-order panels (ILOWHI = 1) are not supported: give a low-order .gdf "
                      "(ILOWHI = 0)");
@@ -79,27 +113,52 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
   if (irr != 0 && irr != 1 && irr != 3) {
     reject("IRR", std::to_string(irr) + " is not supported (0, 1 or 3)");
   }
-  const rao::PotBody& body = pot.bodies.front();
-  for (int mode = 0; mode < 6; ++mode) {
-    if (body.imode[mode] != 1) {
-      reject("IMODE(" + std::to_string(mode + 1) + ")", "fixed modes are not supported (all 1)");
-    }
-  }
 
   RunSpec spec;
   spec.source = fnames_or_pot;
   spec.title = pot.title;
-  if (body.gdf.empty()) reject("GDF", "the .pot names no geometry file");
-  const fs::path gdf(body.gdf);
-  const auto found =
-      rao::find_file_ignoring_case(set.folder / gdf.parent_path(), gdf.filename().string());
-  if (!found) reject("GDF", "no such file: " + (set.folder / gdf).string());
-  spec.mesh.file = *found;
-  // The .gdf is in body coordinates; XBODY puts the body in place (rao/body_frame.hpp).
-  spec.mesh.body_frame = rao::BodyFrame{{body.xbody[0], body.xbody[1], body.xbody[2]}, body.xbody[3]};
-  spec.mesh.position_key = "XBODY(1-4)";
-  spec.mesh.lid_in_file = irr == 1;
-  spec.g = meshes::read_gdf(spec.mesh.file->string()).gravity;
+  const std::size_t nbody = pot.bodies.size();
+  for (std::size_t b = 0; b < nbody; ++b) {
+    const rao::PotBody& pb = pot.bodies[b];
+    const std::string which = nbody == 1 ? "" : " of body " + std::to_string(b + 1);
+    BodySpec body;
+    body.key = nbody == 1 ? "mesh" : "body " + std::to_string(b + 1);
+    if (pb.gdf.empty()) reject("GDF", "the .pot names no geometry file" + which);
+    const fs::path gdf(pb.gdf);
+    const auto found =
+        rao::find_file_ignoring_case(set.folder / gdf.parent_path(), gdf.filename().string());
+    if (!found) reject("GDF", "no such file" + which + ": " + (set.folder / gdf).string());
+    body.mesh.file = *found;
+    if (nbody > 1) {  // the .gdf's name, as BEMIO names WAMIT's bodies; numbered when repeated
+      body.name = found->stem().string();
+      std::replace_if(
+          body.name.begin(), body.name.end(), [](unsigned char c) { return std::isspace(c) || c == '+'; }, '_');
+      for (const BodySpec& other : spec.bodies) {
+        if (other.name == body.name) body.name += "_" + std::to_string(b + 1);
+      }
+    }
+    // The .gdf is in body coordinates; XBODY puts the body in place (rao/body_frame.hpp).
+    body.mesh.body_frame = rao::BodyFrame{{pb.xbody[0], pb.xbody[1], pb.xbody[2]}, pb.xbody[3]};
+    body.mesh.position_key = "XBODY(1-4)" + which;
+    body.mesh.lid_in_file = irr == 1;
+    for (std::size_t j = 0; j < 6; ++j) {
+      if (pb.imode[j] != 0 && pb.imode[j] != 1) {
+        reject("IMODE(" + std::to_string(j + 1) + ")" + which, "must be 0 (held) or 1 (free)");
+      }
+      body.fixed[j] = pb.imode[j] == 0;  // WAMIT: the body is held in that mode
+    }
+    spec.bodies.push_back(std::move(body));
+  }
+  // Gravity from the first .gdf (WAMIT takes GRAV and ULEN from each; they must agree).
+  const meshes::Mesh first = meshes::read_gdf(spec.bodies.front().mesh.file->string());
+  spec.g = first.gravity;
+  for (std::size_t b = 1; b < nbody; ++b) {
+    const meshes::Mesh other = meshes::read_gdf(spec.bodies[b].mesh.file->string());
+    if (other.gravity != first.gravity || other.length_scale != first.length_scale) {
+      reject("GRAV ULEN", "the .gdf files of the bodies give different GRAV or ULEN (" +
+                              spec.bodies[b].mesh.file->string() + ")");
+    }
+  }
   spec.depth = pot.water_depth();
 
   const rao::PotFrequencies f = rao::omega_from_pot_values(pot, p.iperin, spec.g);
@@ -115,20 +174,7 @@ RunSpec run_spec_from_wamit(const fs::path& fnames_or_pot, const fs::path& outpu
 
   spec.remove_irregular_frequencies = irr != 0;
   spec.hydrostatics = meshes::HydrostaticsIntegration::PanelCentroid;
-  if (set.frc) {
-    const rao::ForceControl& frc = *set.frc;
-    apply_output_switches(frc, set.frc_path, spec);
-    if (frc.rho) spec.rho = *frc.rho;
-    if (frc.layout == rao::FrcLayout::GyrationRadii) {
-      spec.mass.cog = Eigen::Vector3d(0.0, 0.0, frc.vcg);
-      spec.mass.radii_about_origin = frc.radii_of_gyration;
-    } else {
-      spec.mass.cog = frc.center_of_gravity;
-      if (frc.mass) spec.mass.mass_matrix = *frc.mass;
-      if (frc.external_damping) spec.external_damping = *frc.external_damping;
-      if (frc.external_stiffness) spec.external_stiffness = *frc.external_stiffness;
-    }
-  }
+  if (set.frc) apply_force_control(*set.frc, set.frc_path, spec);
   spec.output_folder = output_folder;
   // WAMIT names its outputs after the .pot file.
   const fs::path pot_path = upper(fnames_or_pot.extension().string()) == ".POT"

@@ -12,6 +12,7 @@
 #include "meshes/gdf_io.hpp"
 #include "meshes/generators.hpp"
 #include "meshes/mesh_io.hpp"
+#include "meshes/mesh_operations.hpp"
 #include "meshes/mesh_quality.hpp"
 #include "meshes/placement_checks.hpp"
 #include "meshes/tanker_hull.hpp"
@@ -20,6 +21,7 @@
 #include "panel/mean_drift.hpp"
 #include "panel/mesh_resolution.hpp"
 #include "panel/source_formulation.hpp"
+#include "rao/body_connections.hpp"
 #include "rao/body_frame.hpp"
 #include "rao/csv_tables.hpp"
 #include "rao/netcdf_dataset.hpp"
@@ -99,7 +101,7 @@ meshes::Mesh generate(const MeshSpec& m, std::optional<meshes::MassProperties>& 
 
 // The run's mass properties for the hydrostatics: the run file's keys, else the preset's, else
 // mass = rho V (0), COG at the origin, no inertia.
-meshes::MassProperties mass_properties(const RunSpec& spec,
+meshes::MassProperties mass_properties(const BodySpec& spec,
                                        const std::optional<meshes::MassProperties>& preset) {
   meshes::MassProperties p = preset.value_or(meshes::MassProperties{});
   if (spec.mass.mass) p.mass = *spec.mass.mass;
@@ -124,10 +126,33 @@ meshes::MassProperties mass_properties(const RunSpec& spec,
   return p;
 }
 
+// Block diagonal of one 6 x 6 matrix per body (or zero where a body's is empty).
+Eigen::MatrixXd block_diagonal(const std::vector<Eigen::MatrixXd>& blocks) {
+  const auto n = static_cast<Eigen::Index>(6 * blocks.size());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    if (blocks[b].size() == 0) continue;
+    out.block<6, 6>(static_cast<Eigen::Index>(6 * b), static_cast<Eigen::Index>(6 * b)) = blocks[b];
+  }
+  return out;
+}
+
+// The body's mass matrix about its origin: the .frc's 6 x 6, or from its radii about the origin
+// (WAMIT form 1), or the hydrostatics' from the mass properties.
+Eigen::MatrixXd mass_matrix(const BodySpec& body, const meshes::Hydrostatics& hs) {
+  if (body.mass.mass_matrix) return *body.mass.mass_matrix;
+  if (body.mass.radii_about_origin) {
+    return rao::rigid_body_mass_matrix(hs.mass, hs.cog, *body.mass.radii_about_origin);
+  }
+  return Eigen::MatrixXd(hs.mass_matrix);
+}
+
 rao::HydroDatabase to_database(const RunSpec& spec, const meshes::Mesh& mesh,
-                               const panel::SweepResult& sweep, const meshes::Hydrostatics& hs) {
+                               const panel::SweepResult& sweep,
+                               const std::vector<meshes::Hydrostatics>& hs) {
   rao::HydroDatabase db;
   db.name = spec.output_prefix;
+  db.modes = static_cast<int>(6 * spec.bodies.size());
   db.rho = spec.rho;
   db.g = spec.g;
   db.depth = spec.depth;
@@ -144,18 +169,76 @@ rao::HydroDatabase to_database(const RunSpec& spec, const meshes::Mesh& mesh,
   }
   if (sweep.added_mass_zero) db.added_mass_zero = Eigen::MatrixXd(*sweep.added_mass_zero);
   if (sweep.added_mass_infinite) db.added_mass_infinite = Eigen::MatrixXd(*sweep.added_mass_infinite);
-  db.restoring = Eigen::MatrixXd(hs.restoring);
-  if (spec.mass.mass_matrix) {
-    db.mass = *spec.mass.mass_matrix;
-  } else if (spec.mass.radii_about_origin) {
-    db.mass = rao::rigid_body_mass_matrix(hs.mass, hs.cog, *spec.mass.radii_about_origin);
-  } else {
-    db.mass = Eigen::MatrixXd(hs.mass_matrix);
+  std::vector<Eigen::MatrixXd> restoring, mass;
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    restoring.emplace_back(hs[b].restoring);
+    mass.push_back(mass_matrix(spec.bodies[b], hs[b]));
   }
-  db.displaced_volumes = hs.volume_estimates;
-  db.center_of_buoyancy = hs.center_of_buoyancy;
-  db.center_of_gravity = hs.cog;
+  db.restoring = block_diagonal(restoring);
+  db.mass = block_diagonal(mass);
+  if (spec.bodies.size() == 1) {
+    db.displaced_volumes = hs.front().volume_estimates;
+    db.center_of_buoyancy = hs.front().center_of_buoyancy;
+    db.center_of_gravity = hs.front().cog;
+    return db;
+  }
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    rao::HydroDatabase::Body body;
+    body.name = spec.bodies[b].name;
+    const rao::BodyFrame frame = spec.bodies[b].mesh.body_frame.value_or(rao::BodyFrame{});
+    body.origin = frame.origin;
+    body.heading_deg = frame.heading_deg;
+    body.displaced_volumes = hs[b].volume_estimates;
+    body.center_of_buoyancy = hs[b].center_of_buoyancy;
+    body.center_of_gravity = hs[b].cog;
+    db.bodies.push_back(std::move(body));
+  }
   return db;
+}
+
+// The coupled bodies' motion model: each body's external matrices and quadratic damping on its
+// diagonal block, the .frc's blocks between bodies, the connections (rao/body_connections.hpp)
+// and the held modes.
+rao::MotionModel motion_model(const RunSpec& spec) {
+  rao::MotionModel model;
+  std::vector<Eigen::MatrixXd> damping, stiffness;
+  std::vector<rao::BodyFrame> frames;
+  bool any_damping = false, any_stiffness = false, any_quadratic = false;
+  for (const BodySpec& body : spec.bodies) {
+    damping.push_back(body.external_damping);
+    stiffness.push_back(body.external_stiffness);
+    any_damping |= body.external_damping.size() > 0;
+    any_stiffness |= body.external_stiffness.size() > 0;
+    any_quadratic |= body.quadratic_damping.size() > 0;
+    frames.push_back(body.mesh.body_frame.value_or(rao::BodyFrame{}));
+    for (bool held : body.fixed) model.fixed_modes.push_back(held);
+  }
+  if (std::find(model.fixed_modes.begin(), model.fixed_modes.end(), true) == model.fixed_modes.end()) {
+    model.fixed_modes.clear();
+  }
+  if (any_damping || spec.coupling_damping.size() || !spec.connections.empty()) {
+    model.external_damping = block_diagonal(damping);
+  }
+  if (any_stiffness || spec.coupling_stiffness.size() || !spec.connections.empty()) {
+    model.external_stiffness = block_diagonal(stiffness);
+  }
+  if (spec.coupling_damping.size()) model.external_damping += spec.coupling_damping;
+  if (spec.coupling_stiffness.size()) model.external_stiffness += spec.coupling_stiffness;
+  if (!spec.connections.empty()) {
+    const rao::ConnectionMatrices c = rao::connection_matrices(spec.connections, frames);
+    model.external_damping += c.damping;
+    model.external_stiffness += c.stiffness;
+  }
+  if (any_quadratic) {
+    model.quadratic_damping = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * spec.bodies.size()));
+    for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+      if (spec.bodies[b].quadratic_damping.size()) {
+        model.quadratic_damping.segment<6>(static_cast<Eigen::Index>(6 * b)) = spec.bodies[b].quadratic_damping;
+      }
+    }
+  }
+  model.wave_amplitude = spec.wave_amplitude;
+  return model;
 }
 
 // Mean drift per solved frequency from its potentials and the RAOs just computed (the free body
@@ -214,17 +297,24 @@ rao::FieldPointTable field_point_table(const panel::BoundarySurface& surface,
 
 // What the .out reports besides the tables. Its geometry file is the run's .gdf, or the mesh
 // file this run writes (<prefix>_mesh.gdf), blanks and '/' made '_' (readers take the body name
-// from it).
+// from it); for several bodies, each body's.
 rao::WamitOutInfo wamit_out_info(const RunSpec& spec, const RunResult& result) {
   rao::WamitOutInfo info;
-  std::string gdf = spec.output_prefix + "_mesh.gdf";
-  if (spec.mesh.file) {
-    const std::string ext = spec.mesh.file->extension().string();
-    if (ext == ".gdf" || ext == ".GDF") gdf = spec.mesh.file->filename().string();
+  const auto geometry_file = [&](const BodySpec& body) {
+    std::string gdf = (spec.bodies.size() == 1 ? spec.output_prefix : spec.output_prefix + "_" + body.name) +
+                      "_mesh.gdf";
+    if (body.mesh.file) {
+      const std::string ext = body.mesh.file->extension().string();
+      if (ext == ".gdf" || ext == ".GDF") gdf = body.mesh.file->filename().string();
+    }
+    std::replace_if(
+        gdf.begin(), gdf.end(), [](unsigned char c) { return std::isspace(c) || c == '/'; }, '_');
+    return gdf;
+  };
+  info.geometry_file = geometry_file(spec.bodies.front());
+  if (spec.bodies.size() > 1) {
+    for (const BodySpec& body : spec.bodies) info.body_geometry_files.push_back(geometry_file(body));
   }
-  std::replace_if(
-      gdf.begin(), gdf.end(), [](unsigned char c) { return std::isspace(c) || c == '/'; }, '_');
-  info.geometry_file = gdf;
   info.geometry_title = result.mesh.name;
   info.run_title = spec.title;
   info.body_panels = result.body_panels;
@@ -244,23 +334,32 @@ std::string position_text(const rao::BodyFrame& frame) {
   return text.str();
 }
 
-[[noreturn]] void reject_placement(const RunSpec& spec, const std::string& problem) {
-  throw InputError(spec.source.string(), 0, spec.mesh.position_key,
-                   "the body placed at " + position_text(*spec.mesh.body_frame) +
+[[noreturn]] void reject_placement(const RunSpec& spec, const BodySpec& body,
+                                   const std::string& problem) {
+  throw InputError(spec.source.string(), 0, body.mesh.position_key,
+                   "the body " + (body.name.empty() ? std::string() : "\"" + body.name + "\" ") +
+                       "placed at " + position_text(*body.mesh.body_frame) +
                        " makes no sense, so nothing was solved: " + problem);
 }
 
 // The run states the body's mass (else it is rho V and floats by construction).
-bool states_mass(const RunSpec& spec) {
-  return spec.mass.mass.has_value() || spec.mass.mass_matrix.has_value();
+bool states_mass(const BodySpec& body) {
+  return body.mass.mass.has_value() || body.mass.mass_matrix.has_value();
 }
 
-// External stiffness in heave (a mooring or tendons) may hold a body whose mass is not rho V.
-bool held_in_heave(const RunSpec& spec) {
-  return spec.external_stiffness.size() > 0 && spec.external_stiffness(2, 2) != 0.0;
+// External stiffness in heave (a mooring or tendons) may hold a body whose mass is not rho V;
+// so may a connection to another body or holding it in heave.
+bool held_in_heave(const RunSpec& spec, std::size_t b) {
+  const BodySpec& body = spec.bodies[b];
+  if (body.fixed[2]) return true;
+  if (body.external_stiffness.size() > 0 && body.external_stiffness(2, 2) != 0.0) return true;
+  for (const rao::BodyConnection& c : spec.connections) {
+    if (c.body_a == b || c.body_b == b) return true;
+  }
+  return spec.coupling_stiffness.size() > 0 && !spec.coupling_stiffness.isZero(0.0);
 }
 
-// The body's size about the global origin for the plausibility guards: mirror images keep the
+// The bodies' size about the global origin for the plausibility guards: mirror images keep the
 // distance from the origin and the depth, so the stored part of a symmetric mesh is enough.
 rao::BodyScale body_scale(const meshes::Mesh& mesh, double resolved_omega, bool lid) {
   rao::BodyScale scale;
@@ -277,18 +376,34 @@ rao::BodyScale body_scale(const meshes::Mesh& mesh, double resolved_omega, bool 
   return scale;
 }
 
+// Several bodies' placed meshes as one mesh (the panels of each, body after body), for the
+// mesh file and the plausibility guards' scale.
+meshes::Mesh joined(const std::vector<meshes::Mesh>& bodies) {
+  meshes::Mesh out = meshes::expand_symmetry(bodies.front());
+  for (std::size_t b = 1; b < bodies.size(); ++b) {
+    const meshes::Mesh full = meshes::expand_symmetry(bodies[b]);
+    const int offset = static_cast<int>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), full.vertices.begin(), full.vertices.end());
+    for (meshes::Panel p : full.panels) {
+      for (int& v : p.vertex) v += offset;
+      out.panels.push_back(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
-BuiltMesh build_mesh(const RunSpec& spec) {
+BuiltMesh build_mesh(const RunSpec& spec, const BodySpec& body) {
   BuiltMesh built;
-  built.mesh = spec.mesh.file ? meshes::read_mesh(spec.mesh.file->string())
-                              : generate(spec.mesh, built.preset_mass);
-  if (spec.mesh.body_frame) {
-    if (!spec.mesh.transform.is_identity()) {
-      throw InputError(spec.source.string(), 0, "mesh.transform",
+  built.mesh = body.mesh.file ? meshes::read_mesh(body.mesh.file->string())
+                              : generate(body.mesh, built.preset_mass);
+  if (body.mesh.body_frame) {
+    if (!body.mesh.transform.is_identity()) {
+      throw InputError(spec.source.string(), 0, body.key + ".transform",
                        "a body placed by its own position is not transformed as well");
     }
-    const rao::BodyFrame& frame = *spec.mesh.body_frame;
+    const rao::BodyFrame& frame = *body.mesh.body_frame;
     meshes::TransformOptions level;
     level.translation = {0.0, 0.0, frame.origin.z()};
     built.body_axes = meshes::place_body(built.mesh, level);
@@ -296,8 +411,8 @@ BuiltMesh build_mesh(const RunSpec& spec) {
     placement.heading_deg = frame.heading_deg;
     placement.translation = frame.origin;
     built.mesh = meshes::place_body(built.mesh, placement);
-  } else if (!spec.mesh.transform.is_identity()) {
-    built.mesh = meshes::transform(built.mesh, spec.mesh.transform);
+  } else if (!body.mesh.transform.is_identity()) {
+    built.mesh = meshes::transform(built.mesh, body.mesh.transform);
   }
   return built;
 }
@@ -306,40 +421,53 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress,
                    const Cancellation* cancel) {
   RunResult result;
   result.warnings = spec.notes;
-  BuiltMesh built = build_mesh(spec);
-  result.mesh = std::move(built.mesh);
-  const std::optional<rao::BodyFrame>& frame = spec.mesh.body_frame;
-  if (frame) {
-    if (auto problem = meshes::wetted_surface_problem(result.mesh, spec.mesh.lid_in_file)) {
-      reject_placement(spec, *problem);
+  const bool several = spec.bodies.size() > 1;
+  std::vector<meshes::Mesh> placed;
+  std::vector<rao::BodyFrame> frames;
+  bool all_global = true;
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    const BodySpec& body = spec.bodies[b];
+    const std::string who = several ? "body \"" + body.name + "\": " : "";
+    BuiltMesh built = build_mesh(spec, body);
+    const std::optional<rao::BodyFrame>& frame = body.mesh.body_frame;
+    if (frame) {
+      if (auto problem = meshes::wetted_surface_problem(built.mesh, body.mesh.lid_in_file)) {
+        reject_placement(spec, body, *problem);
+      }
     }
-  }
-  const meshes::QualityReport quality = meshes::require_solvable(result.mesh);
-  result.warnings.insert(result.warnings.end(), quality.warnings.begin(), quality.warnings.end());
+    const meshes::QualityReport quality = meshes::require_solvable(built.mesh);
+    for (const auto& w : quality.warnings) result.warnings.push_back(who + w);
 
-  meshes::HydrostaticsOptions hs_options;
-  hs_options.rho = spec.rho;
-  hs_options.g = spec.g;
-  hs_options.mass = mass_properties(spec, built.preset_mass);
-  hs_options.integration = spec.hydrostatics;
-  if (frame) hs_options.reference = Eigen::Vector3d(0.0, 0.0, frame->origin.z());
-  result.hydrostatics =
-      meshes::compute_hydrostatics(built.body_axes ? *built.body_axes : result.mesh, hs_options);
-  for (const auto& w : result.hydrostatics.warnings) result.warnings.push_back(w);
-  if (frame && states_mass(spec) && !held_in_heave(spec)) {
-    if (auto problem = meshes::equilibrium_problem(result.hydrostatics)) {
-      reject_placement(spec, *problem);
+    meshes::HydrostaticsOptions hs_options;
+    hs_options.rho = spec.rho;
+    hs_options.g = spec.g;
+    hs_options.mass = mass_properties(body, built.preset_mass);
+    hs_options.integration = spec.hydrostatics;
+    if (frame) hs_options.reference = Eigen::Vector3d(0.0, 0.0, frame->origin.z());
+    meshes::Hydrostatics hs =
+        meshes::compute_hydrostatics(built.body_axes ? *built.body_axes : built.mesh, hs_options);
+    for (const auto& w : hs.warnings) result.warnings.push_back(who + w);
+    if (frame && states_mass(body) && !held_in_heave(spec, b)) {
+      if (auto problem = meshes::equilibrium_problem(hs)) reject_placement(spec, body, *problem);
     }
+    result.hydrostatics.push_back(std::move(hs));
+    frames.push_back(frame.value_or(rao::BodyFrame{}));
+    all_global = all_global && frames.back().is_global();
+    placed.push_back(std::move(built.mesh));
   }
 
   panel::SolverOptions options;
   options.rho = spec.rho;
   options.g = spec.g;
   options.depth = spec.depth;
-  options.use_symmetry = spec.mesh.use_symmetry;
+  options.use_symmetry = std::all_of(spec.bodies.begin(), spec.bodies.end(),
+                                     [](const BodySpec& body) { return body.mesh.use_symmetry; });
   options.remove_irregular_frequencies = spec.remove_irregular_frequencies;
   options.validate();
-  const panel::BoundarySurface surface = panel::build_boundary_surface(result.mesh, options);
+  const panel::BoundarySurface surface = several ? panel::build_boundary_surface(placed, options)
+                                                 : panel::build_boundary_surface(placed.front(), options);
+  result.mesh = several ? joined(placed) : std::move(placed.front());
+  if (several) result.body_meshes = std::move(placed);
   const int copies = surface.symmetry.copies();
   result.body_panels = surface.body.count() * copies;
   result.lid_panels = surface.lid.count() * copies;
@@ -372,30 +500,29 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress,
   result.plausibility = rao::check_plausibility(
       result.database, body_scale(result.mesh, resolved, result.lid_panels > 0));
   for (const auto& w : result.plausibility) result.warnings.push_back(w.message);
-  const bool global_frame = !frame || frame->is_global();
-  if (!global_frame) rao::express_in_body_frame(result.database, *frame);
+  if (!all_global) rao::express_in_body_frames(result.database, frames);
+  const bool wants_drift_or_points = spec.mean_drift || !spec.field_points.empty();
   if (result.database.frequency_count() > 0) {
     if (spec.wamit_files.motions) {
-      rao::MotionModel model;
-      model.external_damping = spec.external_damping;
-      model.external_stiffness = spec.external_stiffness;
-      model.quadratic_damping = spec.quadratic_damping;
-      model.wave_amplitude = spec.wave_amplitude;
-      result.raos = rao::compute_raos(result.database, model);
-    } else if (spec.mean_drift || !spec.field_points.empty()) {
+      result.raos = rao::compute_raos(result.database, motion_model(spec));
+    } else if (wants_drift_or_points) {
       throw InputError(spec.source.string(), 0, "motions",
                        "the mean drift and the field points need the motions of the body");
     }
-    if (!global_frame && (spec.mean_drift || !spec.field_points.empty())) {
+    if (several && wants_drift_or_points) {
+      result.warnings.push_back(
+          "the mean drift and the field points are computed for one body only: not computed "
+          "for these " + std::to_string(spec.bodies.size()) + " bodies");
+    } else if (!all_global && wants_drift_or_points) {
       result.warnings.push_back(
           "the mean drift and the field points are computed for a body at the global origin "
-          "only: not computed for this body, placed at " + position_text(*frame));
-    } else if (spec.mean_drift) {
-      add_mean_drift(surface, sweep, options, result.database);
-    }
-    if (global_frame && !spec.field_points.empty()) {
-      result.field_points = field_point_table(surface, sweep, spec.field_points,
-                                              spec.field_point_velocities, options, result.database);
+          "only: not computed for this body, placed at " + position_text(frames.front()));
+    } else {
+      if (spec.mean_drift) add_mean_drift(surface, sweep, options, result.database);
+      if (!spec.field_points.empty()) {
+        result.field_points = field_point_table(surface, sweep, spec.field_points,
+                                                spec.field_point_velocities, options, result.database);
+      }
     }
   }
   return result;
@@ -457,6 +584,11 @@ std::vector<std::filesystem::path> write_outputs(const RunSpec& spec, const RunR
   if (spec.wants(OutputFormat::Mesh)) {
     meshes::write_gdf(result.mesh, with("_mesh.gdf").string());
     files.push_back(with("_mesh.gdf"));
+    for (std::size_t b = 0; b < result.body_meshes.size(); ++b) {  // as the .out names them
+      const auto path = with("_" + spec.bodies[b].name + "_mesh.gdf");
+      meshes::write_gdf(result.body_meshes[b], path.string());
+      files.push_back(path);
+    }
   }
   return files;
 }

@@ -31,9 +31,9 @@
 
 namespace hydrobem::app {
 
-// The mesh the run describes, as stored (half when the generator makes use of symmetry), with
-// its transform applied or put in place (MeshSpec::body_frame). Also returns the preset mass
-// properties of the esso-osaka generator.
+// The mesh of one body of the run, as stored (half when the generator makes use of symmetry),
+// with its transform applied or put in place (MeshSpec::body_frame). Also returns the preset
+// mass properties of the esso-osaka generator.
 struct BuiltMesh {
   meshes::Mesh mesh;
   // With a body frame: the body in its own axes, moved vertically so that the free surface is
@@ -41,14 +41,16 @@ struct BuiltMesh {
   std::optional<meshes::Mesh> body_axes;
   std::optional<meshes::MassProperties> preset_mass;
 };
-BuiltMesh build_mesh(const RunSpec& spec);
+BuiltMesh build_mesh(const RunSpec& spec, const BodySpec& body);
 
 struct RunResult {
-  meshes::Mesh mesh;                  // as solved (stored half or quarter when symmetric)
-  std::size_t body_panels = 0;        // of the full body
+  meshes::Mesh mesh;                  // as solved (stored half or quarter when symmetric); for
+                                      // several bodies, their placed meshes joined into one
+  std::vector<meshes::Mesh> body_meshes;  // several bodies: each placed mesh (written apart)
+  std::size_t body_panels = 0;        // of the full body (of all bodies)
   std::size_t lid_panels = 0;         // of the full body, generated or from the mesh
   std::size_t unknowns = 0;           // per symmetry class, as solved
-  meshes::Hydrostatics hydrostatics;
+  std::vector<meshes::Hydrostatics> hydrostatics;  // one per body, about its origin
   rao::HydroDatabase database;        // solved frequencies only, RAOs filled in
   std::vector<panel::FailedFrequency> failed;
   rao::RaoSweepSummary raos;

@@ -75,6 +75,12 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                             {"limit", w.limit},
                             {"message", w.message}});
   }
+  nlohmann::json bodies = nlohmann::json::array();
+  for (std::size_t b = 0; b < r.hydrostatics.size(); ++b) {
+    bodies.push_back({{"name", spec.bodies[b].name},
+                      {"volume", r.hydrostatics[b].volume},
+                      {"mass", r.hydrostatics[b].mass}});
+  }
   nlohmann::json file_list = nlohmann::json::array();
   for (const auto& f : files) file_list.push_back(f.string());
   nlohmann::json out{{"run", spec.source.string()},
@@ -90,8 +96,9 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                      {"solved", db.frequency_count()},
                      {"failed", failed},
                      {"headings", spec.headings_deg},
-                     {"volume", r.hydrostatics.volume},
-                     {"mass", r.hydrostatics.mass},
+                     {"volume", r.hydrostatics.front().volume},
+                     {"mass", r.hydrostatics.front().mass},
+                     {"bodies", bodies},
                      {"rao", rao_text(spec, r)},
                      {"rao_failures", rao_failures},
                      {"sweep_time_s", r.solve_seconds},
@@ -112,9 +119,12 @@ void print_summary(const RunSpec& spec, const RunResult& r,
               r.body_panels, r.lid_panels, r.unknowns);
   std::printf("  water        depth %s, rho %g kg/m^3, g %g m/s^2\n", depth_text(spec.depth).c_str(),
               spec.rho, spec.g);
-  std::printf("  body         volume %.6g m^3, mass %.6g kg, GM_T %.4g m, GM_L %.4g m\n",
-              r.hydrostatics.volume, r.hydrostatics.mass, r.hydrostatics.gm_transverse,
-              r.hydrostatics.gm_longitudinal);
+  for (std::size_t b = 0; b < r.hydrostatics.size(); ++b) {
+    const meshes::Hydrostatics& hs = r.hydrostatics[b];
+    std::printf("  body %-7s volume %.6g m^3, mass %.6g kg, GM_T %.4g m, GM_L %.4g m%s\n",
+                spec.bodies[b].name.c_str(), hs.volume, hs.mass, hs.gm_transverse,
+                hs.gm_longitudinal, spec.bodies[b].is_fixed() ? " (held fixed)" : "");
+  }
   std::printf("  frequencies  %zu of %zu solved, omega %.4g to %.4g rad/s\n", db.frequency_count(),
               spec.omega.size(), spec.omega.front(), spec.omega.back());
   std::printf("  headings     %zu (%g to %g deg)\n", spec.headings_deg.size(),

@@ -101,7 +101,14 @@ std::size_t append_panels(const meshes::Mesh& mesh, const SolverOptions& options
 BoundarySurface build(const std::vector<const meshes::Mesh*>& bodies, const SolverOptions& options) {
   options.validate();
   HYDROBEM_VERIFY(!bodies.empty(), "no body");
-  const bool keep_symmetry = options.use_symmetry && bodies.size() == 1;
+  // A symmetry plane serves several bodies when every body keeps it (each is its own mirror
+  // image, so the image of a body's mode is a mode of that body).
+  const bool keep_symmetry =
+      options.use_symmetry &&
+      std::all_of(bodies.begin(), bodies.end(), [&](const meshes::Mesh* body) {
+        return body->symmetry.x_plane == bodies.front()->symmetry.x_plane &&
+               body->symmetry.y_plane == bodies.front()->symmetry.y_plane;
+      });
   BoundarySurface surface;
   for (const meshes::Mesh* body : bodies) {
     const meshes::Mesh mesh = prepared(*body, keep_symmetry, options);

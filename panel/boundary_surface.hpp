@@ -66,8 +66,9 @@ BoundarySurface build_boundary_surface(const meshes::Mesh& mesh, const SolverOpt
 
 // Several bodies as one boundary, so that one system per frequency holds their hydrodynamic
 // interaction: body b's modes are 6b .. 6b + 5 (WAMIT's numbering for several bodies), each body
-// has its own lid as above. Symmetry planes are not used (every mesh is expanded): a mirror image
-// of one body's mode is a mode of that body only when each body is symmetric by itself.
+// has its own lid as above. Symmetry planes are used only when every body has the same ones
+// (options.use_symmetry; each body then is its own mirror image, so the image of one body's mode
+// is a mode of that body); otherwise every mesh is expanded.
 BoundarySurface build_boundary_surface(const std::vector<meshes::Mesh>& bodies,
                                        const SolverOptions& options);
 

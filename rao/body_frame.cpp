@@ -28,11 +28,25 @@ void express_in_body_frame(HydroDatabase& db, const BodyFrame& frame) {
                      "a body frame applies to one rigid body's 6 modes, not " +
                          std::to_string(db.modes));
   }
+  express_in_body_frames(db, {frame});
+}
+
+void express_in_body_frames(HydroDatabase& db, const std::vector<BodyFrame>& frames) {
+  if (db.modes != 6 * static_cast<int>(frames.size())) {
+    throw InputError("", 0, "modes",
+                     std::to_string(frames.size()) + " body frames need " +
+                         std::to_string(6 * frames.size()) + " modes, the database has " +
+                         std::to_string(db.modes));
+  }
   if (!db.rao.empty() || !db.mean_drift_far_field.empty() || !db.mean_drift_near_field.empty()) {
     throw InputError("", 0, "body frame",
                      "RAOs and drift follow from the tables in one frame: change the frame first");
   }
-  const Eigen::MatrixXd t = body_to_global_motion(frame);
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(db.modes, db.modes);
+  for (std::size_t b = 0; b < frames.size(); ++b) {
+    t.block<6, 6>(static_cast<Eigen::Index>(6 * b), static_cast<Eigen::Index>(6 * b)) =
+        body_to_global_motion(frames[b]);
+  }
   const auto congruence = [&](Eigen::MatrixXd& m) { m = t.transpose() * m * t; };
   for (auto& m : db.added_mass) congruence(m);
   for (auto& m : db.damping) congruence(m);

@@ -21,6 +21,8 @@
 // case R = I). The hydrostatic restoring and the mass matrix are NOT changed this way (the
 // restoring matrix is not a tensor when m != rho V): compute them about the body origin instead
 // (meshes/hydrostatics.hpp, HydrostaticsOptions::reference).
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "rao/hydro_database.hpp"
@@ -41,5 +43,11 @@ Eigen::Matrix<double, 6, 6> body_to_global_motion(const BodyFrame& frame);
 // about the body origin in body axes. InputError when db has other than 6 modes or already
 // holds RAOs or drift (those follow from tables in one frame and are computed afterwards).
 void express_in_body_frame(HydroDatabase& db, const BodyFrame& frame);
+
+// The same for several bodies (db.modes = 6 x frames.size(), body b's modes 6b .. 6b + 5, as
+// WAMIT numbers them): T is block diagonal with each body's T above, so every body's
+// coefficients, forces and cross terms are about its own origin in its own axes, as WAMIT gives
+// them for NBODY > 1.
+void express_in_body_frames(HydroDatabase& db, const std::vector<BodyFrame>& frames);
 
 }  // namespace hydrobem::rao

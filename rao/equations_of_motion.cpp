@@ -1,5 +1,6 @@
 #include "rao/equations_of_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -69,6 +70,16 @@ void MotionModel::validate(int modes) const {
       throw InputError("", 0, "quadratic_damping", "values must be finite and >= 0");
     }
   }
+  if (!fixed_modes.empty()) {
+    if (fixed_modes.size() != static_cast<std::size_t>(modes)) {
+      throw InputError("", 0, "fixed_modes",
+                       "has " + std::to_string(fixed_modes.size()) + " values, expected " +
+                           std::to_string(modes) + " (one per mode)");
+    }
+    if (std::find(fixed_modes.begin(), fixed_modes.end(), false) == fixed_modes.end()) {
+      throw InputError("", 0, "fixed_modes", "every mode is fixed: there is no motion to solve");
+    }
+  }
   if (!(wave_amplitude > 0.0 && std::isfinite(wave_amplitude))) {
     throw InputError("", 0, "wave_amplitude", "must be finite and > 0, got " + number(wave_amplitude));
   }
@@ -109,9 +120,19 @@ RaoAtFrequency solve_rao_with_report(const HydroDatabase& db, std::size_t freque
   Eigen::MatrixXd linear_damping = db.damping[frequency_index];
   if (model.external_damping.size()) linear_damping += model.external_damping;
   // WAMIT manual eq. 3.15: Z = -w^2 (M + A) + i w (B + B_ext) + C + C_ext.
-  const Eigen::MatrixXcd base =
+  Eigen::MatrixXcd base =
       (-w * w * (*mass + db.added_mass[frequency_index]) + stiffness).cast<std::complex<double>>() +
       std::complex<double>(0.0, w) * linear_damping.cast<std::complex<double>>();
+  Eigen::MatrixXcd x = excitation;
+  // A fixed mode: the identity's row and column and no force, so xi_j = 0 (header).
+  for (std::size_t j = 0; j < model.fixed_modes.size(); ++j) {
+    if (!model.fixed_modes[j]) continue;
+    const auto i = static_cast<Eigen::Index>(j);
+    base.row(i).setZero();
+    base.col(i).setZero();
+    base(i, i) = 1.0;
+    x.row(i).setZero();
+  }
 
   auto solve = [&](const Eigen::MatrixXcd& z, const Eigen::MatrixXcd& rhs) -> Eigen::MatrixXcd {
     Eigen::FullPivLU<Eigen::MatrixXcd> lu(z);
@@ -122,7 +143,6 @@ RaoAtFrequency solve_rao_with_report(const HydroDatabase& db, std::size_t freque
     return lu.solve(rhs);
   };
 
-  const Eigen::MatrixXcd& x = excitation;
   const auto nh = static_cast<std::size_t>(x.cols());
   RaoAtFrequency out;
   out.headings.resize(nh);

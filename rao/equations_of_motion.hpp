@@ -16,6 +16,11 @@
 // xi depends on B_eq, so each heading is iterated to convergence: a fixed point on the amplitudes
 // |xi_j| with under-relaxation (amplitude_new = old + relaxation (computed - old)); for one mode
 // at resonance the relaxed map contracts by at most 1/2 per step with relaxation = 0.5.
+//
+// A fixed mode (WAMIT's IMODE = 0: a body held in that mode, a quay wall or a neighbour held
+// still with all six) has xi_j = 0: its row and column of the impedance are replaced by those of
+// the identity and its force by 0, so the free modes solve the equations without it (the
+// reaction that holds it is not computed). Such a mode needs no mass or stiffness.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -42,12 +47,13 @@ struct MotionModel {
   Eigen::MatrixXd external_stiffness;  // C_ext (N/m, ...), modes x modes; empty: none
   // Bq per mode (N s^2/m^2 for translations, N m s^2/rad^2 for rotations); empty: none.
   Eigen::VectorXd quadratic_damping;
+  std::vector<bool> fixed_modes;       // per mode, true: held (xi = 0); empty: every mode free
   double wave_amplitude = 1.0;         // a (m), the amplitude the linearisation is made for
   bool use_database_restoring = true;  // add db.restoring (required then)
   LinearisationOptions linearisation;
 
   // Throws InputError naming the field when a size does not match `modes`, a value is not
-  // finite, Bq is negative or the wave amplitude is not > 0.
+  // finite, Bq is negative, the wave amplitude is not > 0 or every mode is fixed.
   void validate(int modes) const;
 };
 

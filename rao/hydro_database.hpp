@@ -63,6 +63,19 @@ struct HydroDatabase {
   std::optional<Eigen::Vector3d> center_of_buoyancy;
   std::optional<Eigen::Vector3d> center_of_gravity;
 
+  // Several bodies in one database (modes = 6 x bodies.size(), WAMIT's numbering: mode 6b + j of
+  // body b, each body's about its own origin in its own axes; cross terms couple the bodies):
+  // each body's name, placement (WAMIT's XBODY with PHIBODY) and geometry summary. Empty for one
+  // body, whose summary is the three fields above; with several, those three stay empty.
+  struct Body {
+    std::string name;
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // m, global (XBODY(1-3))
+    double heading_deg = 0.0;                          // deg (XBODY(4), PHIBODY)
+    std::optional<Eigen::Vector3d> displaced_volumes, center_of_buoyancy, center_of_gravity;
+  };
+  std::vector<Body> bodies;
+
+  std::size_t body_count() const { return bodies.empty() ? 1 : bodies.size(); }
   std::size_t frequency_count() const { return omega.size(); }
   std::size_t heading_count() const { return heading_deg.size(); }
 };

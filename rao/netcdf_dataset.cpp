@@ -39,8 +39,11 @@ std::mutex& netcdf_mutex() {
   return mutex;
 }
 
-// Capytaine's label of a 0-based mode: the rigid-body names, then "mode_7", "mode_8", ...
-std::string dof_label(std::size_t mode) {
+// Capytaine's label of a 0-based mode: the rigid-body names, then "mode_7", "mode_8", ...; for
+// several bodies (db.bodies) "NAME__Surge" ..., Capytaine's names of a Multibody's dofs (the
+// body's name, two underscores, the dof's name).
+std::string dof_label(std::size_t mode, const HydroDatabase& db) {
+  if (!db.bodies.empty()) return db.bodies[mode / 6].name + "__" + kRigidDofNames[mode % 6];
   return mode < kRigidDofNames.size() ? kRigidDofNames[mode] : "mode_" + std::to_string(mode + 1);
 }
 
@@ -51,7 +54,18 @@ std::string lower(std::string s) {
 }
 
 // Inverse of dof_label, case-insensitive (BEMIO lowers the labels too); nullopt when unknown.
-std::optional<std::size_t> mode_of_label(const std::string& label) {
+// "NAME__Dof" labels name the body in `bodies` (the names in order of first appearance), which
+// is extended with a name not met before.
+std::optional<std::size_t> mode_of_label(const std::string& label, std::vector<std::string>& bodies) {
+  if (const std::size_t split = label.rfind("__"); split != std::string::npos && split > 0) {
+    const std::string name = label.substr(0, split);
+    std::vector<std::string> none;
+    const auto dof = mode_of_label(label.substr(split + 2), none);
+    if (!dof || *dof >= kRigidDofNames.size()) return std::nullopt;
+    auto found = std::find(bodies.begin(), bodies.end(), name);
+    if (found == bodies.end()) found = bodies.insert(bodies.end(), name);
+    return 6 * static_cast<std::size_t>(found - bodies.begin()) + *dof;
+  }
   const std::string l = lower(label);
   for (std::size_t m = 0; m < kRigidDofNames.size(); ++m) {
     if (l == lower(kRigidDofNames[m])) return m;
@@ -268,8 +282,12 @@ void write_dataset(int ncid, const HydroDatabase& db, const std::string& file,
   const auto n = static_cast<std::size_t>(db.modes);
   const std::size_t nf = db.omega.size();
   const std::size_t nh = db.heading_deg.size();
-  const std::string body =
+  std::string body =
       !options.body_name.empty() ? options.body_name : (!db.name.empty() ? db.name : "body");
+  if (!db.bodies.empty()) {  // Capytaine names a Multibody "a+b+..."
+    body.clear();
+    for (const HydroDatabase::Body& b : db.bodies) body += (body.empty() ? "" : "+") + b.name;
+  }
 
   // Global attributes.
   w.text(NC_GLOBAL, "creation_of_dataset", iso_time_now());
@@ -285,7 +303,7 @@ void write_dataset(int ncid, const HydroDatabase& db, const std::string& file,
   const int d_rad = w.dimension("radiating_dof", n);
   const int d_inf = w.dimension("influenced_dof", n);
   std::vector<std::string> labels;
-  for (std::size_t m = 0; m < n; ++m) labels.push_back(dof_label(m));
+  for (std::size_t m = 0; m < n; ++m) labels.push_back(dof_label(m, db));
   w.doubles("omega", {d_omega}, db.omega, "Radial frequency", "rad/s");
   const std::string coordinates = "body_name g rho water_depth";
   if (options.include_period) {
@@ -562,14 +580,15 @@ class DatasetReader {
 };
 
 // Modes of the DOF labels of `name` (radiating_dof or influenced_dof).
-std::vector<std::size_t> read_dof_modes(const DatasetReader& r, const std::string& name) {
+std::vector<std::size_t> read_dof_modes(const DatasetReader& r, const std::string& name,
+                                        std::vector<std::string>& bodies) {
   std::vector<std::size_t> modes;
   for (const auto& label : r.strings(name)) {
-    const auto mode = mode_of_label(label);
+    const auto mode = mode_of_label(label, bodies);
     if (!mode) {
       throw InputError(r.file(), 0, name,
                        "unknown DOF label '" + label + "' (expected Surge, Sway, Heave, Roll, " +
-                           "Pitch, Yaw or mode_N for N > 6)");
+                           "Pitch, Yaw, mode_N for N > 6, or BODY__Surge ... for several bodies)");
     }
     modes.push_back(*mode);
   }
@@ -598,8 +617,14 @@ HydroDatabase read_dataset(int ncid, const std::string& file, const fs::path& pa
   const std::string fdim = omega_dims.front();
   const Array omega = r.array("omega", {fdim});
 
-  const std::vector<std::size_t> rad_modes = read_dof_modes(r, "radiating_dof");
-  const std::vector<std::size_t> inf_modes = read_dof_modes(r, "influenced_dof");
+  std::vector<std::string> bodies;  // the body names of "NAME__Dof" labels, in order
+  const std::vector<std::size_t> rad_modes = read_dof_modes(r, "radiating_dof", bodies);
+  const std::vector<std::size_t> inf_modes = read_dof_modes(r, "influenced_dof", bodies);
+  for (const std::string& body : bodies) {
+    db.bodies.emplace_back();
+    db.bodies.back().name = body;
+  }
+  if (bodies.size() == 1) db.bodies.clear();  // one named body: a plain database of 6 modes
   // At least the 6 rigid-body modes, as BEMIO reads it; DOFs absent from the file stay zero.
   db.modes = static_cast<int>(
       std::max({kRigidDofNames.size(), *std::max_element(rad_modes.begin(), rad_modes.end()) + 1,

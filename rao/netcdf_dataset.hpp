@@ -9,7 +9,8 @@
 //               for a rigid body), complex (2)
 //   coordinates omega (rad/s), period (s, along omega), wave_direction (RADIANS), radiating_dof and
 //               influenced_dof (strings "Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw", then
-//               "mode_7", ... for generalised modes),
+//               "mode_7", ... for generalised modes; for several bodies "NAME__Surge", ...,
+//               Capytaine's names of a Multibody's dofs, and body_name "a+b", its name),
 //               complex (strings "re", "im"); scalars rho (kg/m^3), g (m/s^2), water_depth
 //               (m, inf for deep water as Capytaine stores it) and body_name (string)
 //   added_mass, radiation_damping   (omega, radiating_dof, influenced_dof)          SI

@@ -22,12 +22,23 @@ struct Scales {
 };
 
 Scales scales_of(const HydroDatabase& db, const BodyScale& body) {
-  if (!db.displaced_volumes || !db.restoring || db.restoring->rows() < 3) {
+  // Several bodies: the largest body's volume and waterplane (a bound for each body's modes).
+  double volume = 0.0;
+  if (db.bodies.empty() && db.displaced_volumes) volume = std::abs(db.displaced_volumes->z());
+  bool volumes = db.bodies.empty() ? db.displaced_volumes.has_value() : true;
+  for (const HydroDatabase::Body& b : db.bodies) {
+    volumes = volumes && b.displaced_volumes.has_value();
+    if (b.displaced_volumes) volume = std::max(volume, std::abs(b.displaced_volumes->z()));
+  }
+  if (!volumes || !db.restoring || db.restoring->rows() < 3) {
     throw InputError(db.name, 0, "database",
                      "the plausibility guards need the displaced volume and the restoring matrix");
   }
-  const double volume = std::abs(db.displaced_volumes->z());
-  const double waterplane = std::max(0.0, (*db.restoring)(2, 2) / (db.rho * db.g));
+  double c33 = 0.0;
+  for (Eigen::Index heave = 2; heave < db.restoring->rows(); heave += 6) {
+    c33 = std::max(c33, (*db.restoring)(heave, heave));
+  }
+  const double waterplane = std::max(0.0, c33 / (db.rho * db.g));
   double reference = std::max(volume, std::pow(waterplane, 1.5));
   if (std::isfinite(db.depth)) {  // squeeze flow under a flat bottom (plausibility.hpp)
     const double clearance = db.depth - body.draft;

@@ -9,7 +9,7 @@
 //  moves) with |n_j| <= 1 (translations) or <= R (rotations, R the largest distance of the
 //  wetted surface from the origin of the coefficients), so it scales as rho V_ref L_j^2 with
 //  L_j = 1 or R. The reference volume is
-//      V_ref = max(V, A_wp^{3/2}),
+//      V_ref = max(V, A_wp^{3/2})  (several bodies: the largest body's V and A_wp),
 //  V the displaced volume, A_wp = C33 / (rho g) the waterplane area: a flat body has little
 //  volume but moves the fluid under its whole waterplane (a floating disk of radius a has
 //  A33(inf) = (4/3) rho a^3 = 0.24 rho A_wp^{3/2}, half the (8/3) rho a^3 of the disk in unbounded

@@ -319,28 +319,42 @@ FrcLayout frc_layout_from_string(std::string_view text) {
                    "'" + std::string(text) + "' is not one of gyration_radii, mass_matrices");
 }
 
-ForceControl read_force_control(const fs::path& path, FrcLayout layout, int modes) {
+ForceControl read_force_control(const fs::path& path, FrcLayout layout, int modes, int bodies) {
   if (modes < 1) throw InputError(path.string(), 0, "modes", "must be >= 1");
+  if (bodies < 1) throw InputError(path.string(), 0, "bodies", "must be >= 1");
   ListReader in(path);
   ForceControl frc;
   frc.layout = layout;
   frc.title = in.title();
   for (long v : in.leading_integers("IOPTN")) frc.ioptn.push_back(static_cast<int>(v));
   if (layout == FrcLayout::GyrationRadii) {
-    // Manual sec. 4.3: VCG, XPRDCT (3 x 3), NBETAH, BETAH, NFIELD, XFIELD.
-    frc.vcg = in.real("VCG");
-    frc.center_of_gravity = {0.0, 0.0, frc.vcg};
-    for (int i = 0; i < 3; ++i) {
-      const auto row = in.reals(3, "XPRDCT");
-      for (int j = 0; j < 3; ++j) frc.radii_of_gyration(i, j) = row[static_cast<std::size_t>(j)];
+    // Manual sec. 4.3: VCG, XPRDCT (3 x 3) (per body, sec. 8.1), NBETAH, BETAH, NFIELD, XFIELD.
+    for (int b = 0; b < bodies; ++b) {
+      ForceControl::BodyBlock block;
+      block.vcg = in.real("VCG");
+      block.center_of_gravity = {0.0, 0.0, block.vcg};
+      for (int i = 0; i < 3; ++i) {
+        const auto row = in.reals(3, "XPRDCT");
+        for (int j = 0; j < 3; ++j) block.radii_of_gyration(i, j) = row[static_cast<std::size_t>(j)];
+      }
+      frc.per_body.push_back(block);
     }
+    frc.vcg = frc.per_body.front().vcg;
+    frc.center_of_gravity = frc.per_body.front().center_of_gravity;
+    frc.radii_of_gyration = frc.per_body.front().radii_of_gyration;
   } else {
     // Manual sec. 4.4: RHO, XCG(1-3), IMASS [EXMASS], IDAMP [EXDAMP], ISTIF [EXSTIF], NBETAH,
     // BETAH, NFIELD, XFIELD.
     frc.rho = in.real("RHO");
     if (!(*frc.rho > 0.0)) in.fail("RHO", "must be > 0");
-    const auto x = in.reals(3, "XCG");
-    frc.center_of_gravity = {x[0], x[1], x[2]};
+    for (int b = 0; b < bodies; ++b) {  // one XCG line per body (sec. 8.1)
+      const auto x = in.reals(3, "XCG");
+      ForceControl::BodyBlock block;
+      block.center_of_gravity = {x[0], x[1], x[2]};
+      block.vcg = x[2];
+      frc.per_body.push_back(block);
+    }
+    frc.center_of_gravity = frc.per_body.front().center_of_gravity;
     frc.mass = optional_matrix(in, modes, "IMASS", "EXMASS");
     frc.external_damping = optional_matrix(in, modes, "IDAMP", "EXDAMP");
     frc.external_stiffness = optional_matrix(in, modes, "ISTIF", "EXSTIF");
@@ -429,7 +443,8 @@ WamitInputSet read_wamit_input_set(const fs::path& fnames_or_pot) {
     const int modes = 6 * static_cast<int>(set.pot.bodies.size());
     set.frc = read_force_control(
         *names.frc,
-        set.parameters.ialtfrc == 2 ? FrcLayout::MassMatrices : FrcLayout::GyrationRadii, modes);
+        set.parameters.ialtfrc == 2 ? FrcLayout::MassMatrices : FrcLayout::GyrationRadii, modes,
+        static_cast<int>(set.pot.bodies.size()));
   }
   return set;
 }

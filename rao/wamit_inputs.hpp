@@ -121,14 +121,24 @@ struct ForceControl {
   std::optional<Eigen::MatrixXd> mass;                // IMASS = 1: EXMASS (kg, kg m, kg m^2)
   std::optional<Eigen::MatrixXd> external_damping;    // IDAMP = 1: EXDAMP
   std::optional<Eigen::MatrixXd> external_stiffness;  // ISTIF = 1: EXSTIF
+  // One block per body as WAMIT reads them for NBODY > 1 (User Manual v7, sec. 8.1: VCG and
+  // XPRDCT (form 1), XCG (form 2) for each body in the .pot's order; the matrices of form 2 are
+  // 6 NBODY square). per_body[0] repeats body 1's fields above.
+  struct BodyBlock {
+    double vcg = 0.0;
+    Eigen::Matrix3d radii_of_gyration = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d center_of_gravity = Eigen::Vector3d::Zero();
+  };
+  std::vector<BodyBlock> per_body;
   // Both layouts
   std::vector<double> pressure_headings_deg;          // NBETAH, BETAH
   std::vector<Eigen::Vector3d> field_points;          // NFIELD, XFIELD (m)
 };
 
-// `modes` sizes the IALTFRC = 2 matrices (6 per rigid body plus generalised modes).
+// `modes` sizes the IALTFRC = 2 matrices (6 per rigid body plus generalised modes); `bodies`
+// blocks of VCG and XPRDCT (form 1) or XCG (form 2) are read, one per body.
 ForceControl read_force_control(const std::filesystem::path& path, FrcLayout layout,
-                                int modes = 6);
+                                int modes = 6, int bodies = 1);
 
 // ---- fnames.wam and the whole set ------------------------------------------------------------
 

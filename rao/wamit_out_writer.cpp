@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <ctime>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -124,7 +125,7 @@ class OutWriter {
          << "                   WAMIT-format output written by hydrobem\n\n"
          << " -----------------------------------------------------------------------\n\n\n"
          << " Low-order panel method  (ILOWHI=0)\n\n"
-         << " Input from Geometric Data File:         " << info_.geometry_file << '\n'
+         << geometry_files()
          << ' ' << title_line(info_.geometry_title) << "\n\n"
          << ' ' << title_line(info_.run_title) << "\n";
     for (const auto& w : info_.warnings) out_ << " hydrobem warning: " << title_line(w) << '\n';
@@ -144,6 +145,22 @@ class OutWriter {
     out_ << line << '\n';
   }
 
+  // One body: "Input from Geometric Data File: NAME"; several: one "N= n NAME" line per body
+  // under "Input from Geometric Data Files:", as WAMIT lists them for NBODY > 1.
+  std::string geometry_files() const {
+    if (db_.bodies.empty()) {
+      return " Input from Geometric Data File:         " + info_.geometry_file + "\n";
+    }
+    std::string text = " Input from Geometric Data Files:\n";
+    for (std::size_t b = 0; b < db_.bodies.size(); ++b) {
+      const std::string& name =
+          b < info_.body_geometry_files.size() ? info_.body_geometry_files[b] : db_.bodies[b].name + ".gdf";
+      text += "                               N=" + i_format(static_cast<long long>(b + 1), 4) +
+              "     " + name + "\n";
+    }
+    return text;
+  }
+
   void body_parameters() {
     out_ << " BODY PARAMETERS:\n\n";
     if (info_.body_panels > 0)
@@ -152,19 +169,34 @@ class OutWriter {
     if (info_.lid_panels > 0)
       out_ << " Free surface panels: " << i_format(static_cast<long long>(info_.lid_panels), 7)
            << '\n';
+    if (db_.bodies.empty()) {
+      one_body(0, info_.body_origin, 0.0, db_.displaced_volumes, db_.center_of_buoyancy,
+               db_.center_of_gravity);
+      return;
+    }
+    for (std::size_t b = 0; b < db_.bodies.size(); ++b) {
+      const HydroDatabase::Body& body = db_.bodies[b];
+      out_ << "\n Body number: N=" << i_format(static_cast<long long>(b + 1), 4) << '\n';
+      one_body(static_cast<Eigen::Index>(6 * b), body.origin, body.heading_deg,
+               body.displaced_volumes, body.center_of_buoyancy, body.center_of_gravity);
+    }
+  }
+
+  // The parameters of the body whose modes start at `first`.
+  void one_body(Eigen::Index first, const Eigen::Vector3d& origin, double heading_deg,
+                const std::optional<Eigen::Vector3d>& volumes,
+                const std::optional<Eigen::Vector3d>& buoyancy,
+                const std::optional<Eigen::Vector3d>& gravity) {
     char line[200];
     std::snprintf(line, sizeof line,
-                  "\n XBODY = %11.4f YBODY = %11.4f ZBODY = %11.4f PHIBODY =   0.0\n",
-                  info_.body_origin.x(), info_.body_origin.y(), info_.body_origin.z());
+                  "\n XBODY = %11.4f YBODY = %11.4f ZBODY = %11.4f PHIBODY = %5.1f\n", origin.x(),
+                  origin.y(), origin.z(), heading_deg);
     out_ << line;
-    if (db_.displaced_volumes)
-      vector_line(" Volumes (VOLX,VOLY,VOLZ):      ", *db_.displaced_volumes);
-    if (db_.center_of_buoyancy)
-      vector_line(" Center of Buoyancy (Xb,Yb,Zb): ", *db_.center_of_buoyancy);
-    if (db_.restoring) restoring(*db_.restoring);
-    if (db_.center_of_gravity)
-      vector_line(" Center of Gravity  (Xg,Yg,Zg): ", *db_.center_of_gravity);
-    if (db_.mass) radii_of_gyration(*db_.mass);
+    if (volumes) vector_line(" Volumes (VOLX,VOLY,VOLZ):      ", *volumes);
+    if (buoyancy) vector_line(" Center of Buoyancy (Xb,Yb,Zb): ", *buoyancy);
+    if (db_.restoring) restoring(*db_.restoring, first);
+    if (gravity) vector_line(" Center of Gravity  (Xg,Yg,Zg): ", *gravity);
+    if (db_.mass) radii_of_gyration(*db_.mass, first);
   }
 
   void vector_line(const char* label, const Eigen::Vector3d& v) {
@@ -172,10 +204,10 @@ class OutWriter {
   }
 
   // Upper triangle of Cbar as WAMIT lists it: C(3,3..5), C(4,4..6), C(5,5..6).
-  void restoring(const Eigen::MatrixXd& c) {
+  void restoring(const Eigen::MatrixXd& c, Eigen::Index first) {
     const auto bar = [&](Eigen::Index i, Eigen::Index j) {
-      return e(c(i, j) / restoring_factor(scaling_, static_cast<std::size_t>(i),
-                                          static_cast<std::size_t>(j)));
+      return e(c(first + i, first + j) / restoring_factor(scaling_, static_cast<std::size_t>(i),
+                                                          static_cast<std::size_t>(j)));
     };
     out_ << " Hydrostatic and gravitational restoring coefficients: \n"
          << " C(3,3),C(3,4),C(3,5): " << bar(2, 2) << bar(2, 3) << bar(2, 4) << '\n'
@@ -185,15 +217,15 @@ class OutWriter {
 
   // WAMIT's XPRDCT: the inertia about the origin is I_ij = m r_ij |r_ij| (rao/rigid_body_mass.hpp),
   // so r_ij = sign(I_ij) sqrt(|I_ij| / m) with m = M(1,1).
-  void radii_of_gyration(const Eigen::MatrixXd& m) {
-    const double mass = m(0, 0);
+  void radii_of_gyration(const Eigen::MatrixXd& m, Eigen::Index first) {
+    const double mass = m(first, first);
     if (!(mass > 0.0)) return;
     const char* labels[3] = {" Radii of gyration:     ", "                        ",
                              "                        "};
     for (Eigen::Index i = 0; i < 3; ++i) {
       out_ << labels[i];
       for (Eigen::Index j = 0; j < 3; ++j) {
-        const double inertia = m(3 + i, 3 + j);
+        const double inertia = m(first + 3 + i, first + 3 + j);
         out_ << e(std::copysign(std::sqrt(std::abs(inertia) / mass), inertia));
       }
       out_ << '\n';

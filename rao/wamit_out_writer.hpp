@@ -54,6 +54,8 @@ struct WamitOutInfo {
   // File name on the "Input from Geometric Data File:" line; must end in ".gdf" (any case) and
   // hold no blank or '/' (BEMIO takes the body name as the text before ".gdf").
   std::string geometry_file = "body.gdf";
+  // Several bodies (db.bodies): each body's geometry file, in order (same rules as above).
+  std::vector<std::string> body_geometry_files;
   // Free text printed on one line each (line breaks become blanks); a title that holds a
   // keyword the readers search for is replaced by a note saying so.
   std::string geometry_title;  // the GDF's title line, printed below it

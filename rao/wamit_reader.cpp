@@ -273,16 +273,30 @@ void read_mass_summary(const std::filesystem::path& path, std::size_t modes,
                                             static_cast<Eigen::Index>(modes));
   bool in_mass = false;
   bool any_mass = false;
+  // The summary lines fill the body of the last "body N =" line (rao/hydro_database.hpp).
+  struct Summary {
+    std::optional<Eigen::Vector3d>& displaced_volumes;
+    std::optional<Eigen::Vector3d>& center_of_buoyancy;
+    std::optional<Eigen::Vector3d>& center_of_gravity;
+  };
+  const auto summary = [&]() -> Summary {
+    if (db.bodies.empty()) return {db.displaced_volumes, db.center_of_buoyancy, db.center_of_gravity};
+    HydroDatabase::Body& b = db.bodies.back();
+    return {b.displaced_volumes, b.center_of_buoyancy, b.center_of_gravity};
+  };
   std::string line;
   while (reader.next_line(line)) {
     const auto f = split_fields(line);
     if (f.empty()) continue;
-    if (line.find("Volumes") != std::string::npos) {
-      db.displaced_volumes = std::pow(s.length, 3) * last_three(reader, f, "VOLX VOLY VOLZ");
+    if (line.find("body N =") != std::string::npos) {  // WAMIT's "Ouputs for body N = n"
+      db.bodies.emplace_back();
+      db.bodies.back().name = "body" + std::to_string(db.bodies.size());
+    } else if (line.find("Volumes") != std::string::npos) {
+      summary().displaced_volumes = std::pow(s.length, 3) * last_three(reader, f, "VOLX VOLY VOLZ");
     } else if (line.find("Center of Buoyancy") != std::string::npos) {
-      db.center_of_buoyancy = s.length * last_three(reader, f, "Xb Yb Zb");
+      summary().center_of_buoyancy = s.length * last_three(reader, f, "Xb Yb Zb");
     } else if (line.find("Center of Gravity") != std::string::npos) {
-      db.center_of_gravity = s.length * last_three(reader, f, "Xg Yg Zg");
+      summary().center_of_gravity = s.length * last_three(reader, f, "Xg Yg Zg");
     } else if (!looks_numeric(f.front())) {
       std::string lower(line);
       std::transform(lower.begin(), lower.end(), lower.begin(),
@@ -303,6 +317,16 @@ void read_mass_summary(const std::filesystem::path& path, std::size_t modes,
   }
   if (!any_mass) throw InputError(path.string(), 0, "MASS(I,J)/RHO", "no mass matrix rows");
   db.mass = m;
+  if (db.bodies.size() == 1) {  // one body: its summary in the database's own fields
+    db.displaced_volumes = db.bodies.front().displaced_volumes;
+    db.center_of_buoyancy = db.bodies.front().center_of_buoyancy;
+    db.center_of_gravity = db.bodies.front().center_of_gravity;
+    db.bodies.clear();
+  } else if (!db.bodies.empty() && 6 * db.bodies.size() != modes) {
+    throw InputError(path.string(), 0, "NBODY",
+                     std::to_string(db.bodies.size()) + " bodies but " + std::to_string(modes) +
+                         " modes in the .1 (6 per body)");
+  }
 }
 
 std::filesystem::path with_extension(const std::filesystem::path& prefix, const char* ext) {

@@ -156,27 +156,36 @@ void write_vector_line(std::ostream& out, const char* label, const Eigen::Vector
   out << '\n';
 }
 
-// WAMIT's .mmx layout (v7): a title, gravity and length scale, the body summary, the mass matrix.
+// WAMIT's .mmx layout (v7): a title, gravity and length scale, the summary of each body ("WAMIT
+// Ouputs for body N = n", WAMIT's spelling), then the mass matrix of all 6 NBODY modes.
 void write_mass_summary(const HydroDatabase& db, const std::filesystem::path& path,
                         const WamitWriteOptions& o, const WamitScaling& s) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << " WAMIT -- Force Output File -- " << path.filename().string() << "\n\n";
     out << " Gravity: " << real(s.g, o.significant_digits)
         << "    Length scale: " << real(s.length, o.significant_digits) << "\n\n";
-    out << " NBODY =     1\n\n";
-    out << " WAMIT  Ouputs for body N =     1\n";
+    out << " NBODY = " << integer(db.body_count()) << "\n";
     const double l = s.length;
-    if (db.displaced_volumes) {
-      write_vector_line(out, " Volumes (VOLX,VOLY,VOLZ): ", *db.displaced_volumes / (l * l * l),
-                        o.significant_digits);
+    const auto summary = [&](std::size_t n, const std::optional<Eigen::Vector3d>& volumes,
+                             const std::optional<Eigen::Vector3d>& buoyancy,
+                             const std::optional<Eigen::Vector3d>& gravity) {
+      out << "\n WAMIT  Ouputs for body N = " << integer(n) << '\n';
+      if (volumes) {
+        write_vector_line(out, " Volumes (VOLX,VOLY,VOLZ): ", *volumes / (l * l * l), o.significant_digits);
+      }
+      if (buoyancy) {
+        write_vector_line(out, " Center of Buoyancy (Xb,Yb,Zb): ", *buoyancy / l, o.significant_digits);
+      }
+      if (gravity) {
+        write_vector_line(out, " Center of Gravity:  (Xg,Yg,Zg) ", *gravity / l, o.significant_digits);
+      }
+    };
+    if (db.bodies.empty()) {
+      summary(1, db.displaced_volumes, db.center_of_buoyancy, db.center_of_gravity);
     }
-    if (db.center_of_buoyancy) {
-      write_vector_line(out, " Center of Buoyancy (Xb,Yb,Zb): ", *db.center_of_buoyancy / l,
-                        o.significant_digits);
-    }
-    if (db.center_of_gravity) {
-      write_vector_line(out, " Center of Gravity:  (Xg,Yg,Zg) ", *db.center_of_gravity / l,
-                        o.significant_digits);
+    for (std::size_t b = 0; b < db.bodies.size(); ++b) {
+      const HydroDatabase::Body& body = db.bodies[b];
+      summary(b + 1, body.displaced_volumes, body.center_of_buoyancy, body.center_of_gravity);
     }
     out << "\n Normalized mass matrix: \n     I     J     MASS(I,J)/RHO\n";
     for (std::size_t i = 0; i < static_cast<std::size_t>(db.modes); ++i) {

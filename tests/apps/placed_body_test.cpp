@@ -147,10 +147,10 @@ TEST(PlacedBody, LidPanelsOfAGdfWithItsWaterlineAtZcAreRecognisedAfterXbodyPlace
   }
   // Hydrostatics about O': the same waterplane; the COB and COG c higher in body coordinates;
   // with m = rho V their terms of C55, rho g V zB - m g zG, move together.
-  EXPECT_NEAR(placed.hydrostatics.volume, level.hydrostatics.volume,
-              1e-12 * level.hydrostatics.volume);
-  EXPECT_NEAR(placed.hydrostatics.center_of_buoyancy.z(),
-              level.hydrostatics.center_of_buoyancy.z() + c, 1e-12);
+  EXPECT_NEAR(placed.hydrostatics.front().volume, level.hydrostatics.front().volume,
+              1e-12 * level.hydrostatics.front().volume);
+  EXPECT_NEAR(placed.hydrostatics.front().center_of_buoyancy.z(),
+              level.hydrostatics.front().center_of_buoyancy.z() + c, 1e-12);
   const double c33 = (*a.restoring)(2, 2);
   EXPECT_NEAR((*b.restoring)(2, 2), c33, 1e-12 * c33);
   EXPECT_NEAR((*b.restoring)(4, 4), (*a.restoring)(4, 4), 1e-12 * c33);

@@ -97,7 +97,7 @@ TEST(RunFile, ValidRunFileReadsWithItsFrequenciesInRadiansPerSecond) {
   const app::RunSpec spec = app::read_run_file(write_run_file(folder, 0, ""));
   EXPECT_EQ(spec.omega, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(spec.headings_deg, (std::vector<double>{0.0}));
-  EXPECT_EQ(spec.mesh.panels, 64u);
+  EXPECT_EQ(spec.bodies.front().mesh.panels, 64u);
   EXPECT_TRUE(std::isinf(spec.depth));
   EXPECT_EQ(spec.output_folder, folder / "results");
   EXPECT_EQ(spec.output_prefix, "bad");

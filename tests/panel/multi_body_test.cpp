@@ -1,5 +1,8 @@
 // Several bodies in one boundary (panel/boundary_surface.hpp): one system per frequency for all
 // their panels, 6 modes per body (WAMIT's numbering 6b + j), every mode about the global origin.
+#include <cmath>
+#include <complex>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -118,6 +121,94 @@ TEST(MultiBody, TwoBodiesMeshedAsOneGiveTheSumOfTheirSeparateModes) {
       largest(r2.added_mass.block(0, 6, 6, 6) - r2.added_mass.block(6, 0, 6, 6).transpose());
   EXPECT_LE(across, std::max(2.0 * within, 1e-3 * largest(r2.added_mass.block(0, 6, 6, 6))))
       << "within " << within;
+}
+
+TEST(MultiBody, HaskindAndEnergyFluxHoldForEachBody) {
+  // Two hemispheres 3 R apart (deep water): each body's excitation by Haskind's relation (from
+  // its radiation potentials, solved with the other body present) and its damping from the
+  // radiated energy flux agree with the direct values as well as for one body alone.
+  const SolverOptions options = no_lid();
+  const BoundarySurface one = build_boundary_surface(hemisphere({0, 0, 0}), options);
+  const BoundarySurface two = build_boundary_surface(
+      std::vector<meshes::Mesh>{hemisphere({-1.5, 0, 0}), hemisphere({1.5, 0, 0})}, options);
+  const double omega = 1.5;
+  const FrequencyResult r1 = solve_frequency(one, omega, {0.0, 60.0}, options);
+  const FrequencyResult r2 = solve_frequency(two, omega, {0.0, 60.0}, options);
+  const auto haskind_error = [](const FrequencyResult& r, int mode) {
+    return (r.haskind.row(mode) - r.excitation.row(mode)).cwiseAbs().maxCoeff() /
+           r.excitation.row(mode).cwiseAbs().maxCoeff();
+  };
+  const auto flux_error = [](const FrequencyResult& r, int mode) {
+    return std::abs(r.far_field_damping[mode] - r.damping(mode, mode)) / r.damping(mode, mode);
+  };
+  for (int j : {0, 2}) {  // surge and heave of each body
+    const double h1 = haskind_error(r1, j), f1 = flux_error(r1, j);
+    for (int body = 0; body < 2; ++body) {
+      SCOPED_TRACE("body " + std::to_string(body + 1) + ", mode " + std::to_string(j + 1));
+      EXPECT_LE(haskind_error(r2, 6 * body + j), std::max(2.0 * h1, 0.01)) << "one body: " << h1;
+      EXPECT_LE(flux_error(r2, 6 * body + j), std::max(2.0 * f1, 0.01)) << "one body: " << f1;
+    }
+  }
+}
+
+TEST(MultiBody, TheInteractionAtFiniteFrequencyFallsLikeTheRingWavesItTravelsOn) {
+  // Far apart, each body sees the other's radiated ring wave, whose amplitude falls as
+  // (k d)^(-1/2) (Newman 1977, "Marine Hydrodynamics", sec. 6.17: the far field of a source).
+  // So the heave force on body 2 due to body 1's heave, the complex impedance
+  // Z_{2,1} = A - i B / w of modes 9 and 3, falls as (k d)^(-1/2); body 1's own impedance
+  // differs from the single body's by the wave body 2 scatters back, which travels d twice:
+  // (k d)^(-1). Slopes of log |.| against log d over d = 10 .. 40 R (k d = 4 .. 16 at w = 2
+  // rad/s): -1/2 and -1, within 0.1.
+  const SolverOptions options = no_lid();
+  const double omega = 2.0;
+  const auto impedance = [&](const FrequencyResult& r, int i, int j) {
+    return std::complex<double>(r.added_mass(i, j), -r.damping(i, j) / omega);
+  };
+  const std::complex<double> alone =
+      impedance(solve_frequency(build_boundary_surface(hemisphere({0, 0, 0}), options), omega, {0.0}, options), 2, 2);
+  std::vector<double> log_d, log_cross, log_self;
+  for (double d : {10.0, 20.0, 40.0}) {
+    const auto two = build_boundary_surface(
+        std::vector<meshes::Mesh>{hemisphere({0, 0, 0}), hemisphere({d, 0, 0})}, options);
+    const FrequencyResult r = solve_frequency(two, omega, {0.0}, options);
+    log_d.push_back(std::log(d));
+    log_cross.push_back(std::log(std::abs(impedance(r, 8, 2))));
+    log_self.push_back(std::log(std::abs(impedance(r, 2, 2) - alone)));
+  }
+  for (std::size_t i = 1; i < log_d.size(); ++i) {
+    SCOPED_TRACE("between d = " + std::to_string(std::exp(log_d[i - 1])) + " and " +
+                 std::to_string(std::exp(log_d[i])));
+    const double span = log_d[i] - log_d[i - 1];
+    EXPECT_NEAR((log_cross[i] - log_cross[i - 1]) / span, -0.5, 0.1);
+    EXPECT_NEAR((log_self[i] - log_self[i - 1]) / span, -1.0, 0.1);
+  }
+}
+
+TEST(MultiBody, ASymmetryPlaneSharedByEveryBodyGivesTheExpandedSolution) {
+  // Two half hemispheres (y >= 0) on the x axis: y = 0 is a symmetry plane of each, so the
+  // solver keeps it for both (two classes) and must give what the expanded meshes give.
+  SolverOptions with = no_lid();
+  with.use_symmetry = true;
+  const SolverOptions without = no_lid();
+  const auto half = [](double x) {
+    meshes::HemisphereOptions o;
+    o.panels = 200;
+    o.half = true;
+    meshes::TransformOptions move;
+    move.translation = {x, 0.0, 0.0};
+    return meshes::transform(meshes::generate_hemisphere(o), move);
+  };
+  const std::vector<meshes::Mesh> bodies{half(-1.5), half(1.5)};
+  const BoundarySurface kept = build_boundary_surface(bodies, with);
+  const BoundarySurface expanded = build_boundary_surface(bodies, without);
+  ASSERT_TRUE(kept.symmetry.y_plane);
+  ASSERT_EQ(2 * kept.body.count(), expanded.body.count());
+  const FrequencyResult a = solve_frequency(kept, 1.2, {30.0}, with);
+  const FrequencyResult b = solve_frequency(expanded, 1.2, {30.0}, without);
+  EXPECT_LE(largest(a.added_mass - b.added_mass), 1e-6 * largest(b.added_mass));
+  EXPECT_LE(largest(a.damping - b.damping), 1e-6 * largest(b.damping));
+  EXPECT_LE((a.excitation - b.excitation).cwiseAbs().maxCoeff(),
+            1e-6 * b.excitation.cwiseAbs().maxCoeff());
 }
 
 TEST(MultiBody, TheDriftIsRefusedForSeveralBodies) {
