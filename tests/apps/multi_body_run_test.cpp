@@ -191,7 +191,8 @@ TEST(MultiBodyRun, TwoBodiesJoinedStifflyMoveAsTheOneBodyTheyMake) {
   // hemispheres at three non-collinear places: the pair moves as one rigid body. Its RAOs must be
   // those of the one body meshed from both (same mass, centre and inertia about the global
   // origin), each body's re-expressed about its own origin: xi_b = T_b^{-1} xi. The springs'
-  // compliance leaves an error ~ w^2 M / k ~ 1e-5; within 1e-3 of the largest RAO.
+  // compliance leaves an error ~ w^2 M / k ~ 1e-5 (measured 2e-6 and 9e-6); within 1e-4 of the
+  // largest RAO (k = 1e3 N/m misses by 0.6 to 1).
   const fs::path folder = scratch_folder();
   std::string springs;
   const auto text = [](const Eigen::Vector3d& v) {
@@ -226,7 +227,7 @@ TEST(MultiBodyRun, TwoBodiesJoinedStifflyMoveAsTheOneBodyTheyMake) {
       const Eigen::VectorXcd expected =
           rao::body_to_global_motion(frame).inverse().cast<std::complex<double>>() * xi;
       const Eigen::VectorXcd got = pair.database.rao[k].col(0).segment(6 * static_cast<Eigen::Index>(b), 6);
-      EXPECT_LE((got - expected).cwiseAbs().maxCoeff(), 1e-3 * scale)
+      EXPECT_LE((got - expected).cwiseAbs().maxCoeff(), 1e-4 * scale)
           << "got " << got.transpose() << "\nexpected " << expected.transpose();
     }
   }

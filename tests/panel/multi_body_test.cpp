@@ -1,5 +1,6 @@
 // Several bodies in one boundary (panel/boundary_surface.hpp): one system per frequency for all
 // their panels, 6 modes per body (WAMIT's numbering 6b + j), every mode about the global origin.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <string>
@@ -209,6 +210,48 @@ TEST(MultiBody, ASymmetryPlaneSharedByEveryBodyGivesTheExpandedSolution) {
   EXPECT_LE(largest(a.damping - b.damping), 1e-6 * largest(b.damping));
   EXPECT_LE((a.excitation - b.excitation).cwiseAbs().maxCoeff(),
             1e-6 * b.excitation.cwiseAbs().maxCoeff());
+}
+
+TEST(MultiBody, ABodyAndItsMirrorImageMovingAsMirrorImagesAreOneBodyBesideAWall) {
+  // A wall at y = 0 (no flux through it) is the symmetry plane of a body and its mirror image
+  // moving as mirror images (Newman 1977, sec. 4.4, the method of images). Solved as two bodies,
+  // the wall problem's coefficients are A_wall = A_aa + A_ab S, S = diag(1, -1, 1, -1, 1, -1)
+  // the mirror image of a motion. The single-body solver's own symmetry plane y = 0, given the
+  // body alone as the stored "half" (the plane shifted to the wall, away from the body), solves
+  // the pair as one body: its symmetric modes (surge, heave, pitch) move both bodies as mirror
+  // images, so there A_one = 2 A_wall (both bodies' forces).
+  const SolverOptions two_options = no_lid();
+  SolverOptions one_options = no_lid();
+  one_options.use_symmetry = true;
+  const meshes::Mesh body = hemisphere({0.5, 1.6, 0});
+  meshes::Mesh image = body;
+  for (auto& v : image.vertices) v.y() = -v.y();
+  for (auto& p : image.panels) {  // the mirror turns the corners' order: turn it back (normals
+    std::reverse(p.vertex.begin() + 1, p.vertex.end());  // out), a triangle's repeated corner last
+    if (p.vertex[1] == p.vertex[2]) p.vertex = {p.vertex[0], p.vertex[2], p.vertex[3], p.vertex[3]};
+  }
+  meshes::Mesh beside_wall = body;
+  beside_wall.symmetry.y_plane = true;
+  const BoundarySurface two = build_boundary_surface(std::vector<meshes::Mesh>{body, image}, two_options);
+  const BoundarySurface one = build_boundary_surface(beside_wall, one_options);
+  ASSERT_TRUE(one.symmetry.y_plane);
+  const double omega = 1.4;
+  const FrequencyResult r2 = solve_frequency(two, omega, {45.0}, two_options);
+  const FrequencyResult r1 = solve_frequency(one, omega, {45.0}, one_options);
+  const Eigen::Matrix<double, 6, 6> mirror =
+      Eigen::Matrix<double, 6, 1>(1, -1, 1, -1, 1, -1).asDiagonal();
+  const Eigen::MatrixXd wall_a = r2.added_mass.topLeftCorner(6, 6) + r2.added_mass.block(0, 6, 6, 6) * mirror;
+  const Eigen::MatrixXd wall_b = r2.damping.topLeftCorner(6, 6) + r2.damping.block(0, 6, 6, 6) * mirror;
+  for (int i : {0, 2, 4}) {
+    for (int j : {0, 2, 4}) {
+      SCOPED_TRACE("A(" + std::to_string(i + 1) + ", " + std::to_string(j + 1) + ")");
+      EXPECT_NEAR(r1.added_mass(i, j), 2.0 * wall_a(i, j), 1e-6 * largest(r1.added_mass));
+      EXPECT_NEAR(r1.damping(i, j), 2.0 * wall_b(i, j), 1e-6 * largest(r1.damping));
+    }
+  }
+  // The wall changes the body's coefficients (the image is 3.2 m away): not a trivial identity.
+  const FrequencyResult alone = solve_frequency(build_boundary_surface(body, two_options), omega, {45.0}, two_options);
+  EXPECT_GT(std::abs(wall_a(2, 2) - alone.added_mass(2, 2)), 1e-3 * alone.added_mass(2, 2));
 }
 
 TEST(MultiBody, TheDriftIsRefusedForSeveralBodies) {
