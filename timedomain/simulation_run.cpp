@@ -131,6 +131,11 @@ SimulationRun run_simulation(const SimulationFile& sim) {
     throw InputError(sim.path.string(), 0, "tables.prefix", "no WAMIT table " + source + ".1 (the radiation file is required)");
   rao::HydroDatabase table = rao::read_wamit_tables(sim.tables_prefix, sim.scaling);
   table.depth = sim.depth;
+  if (table.modes != 6) {  // several bodies (6 x NBODY modes) or generalised modes
+    throw InputError(source, 0, "modes",
+                     "the tables hold " + std::to_string(table.modes) +
+                         " modes; the stepper runs one rigid body's 6 (several bodies: not yet)");
+  }
   if (!table.restoring) throw InputError(source, 0, "restoring", "the tables have no restoring matrix (WAMIT .hst file)");
 
   run.memory = compute_retardation(table, sim.radiation, source);
