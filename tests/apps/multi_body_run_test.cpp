@@ -146,6 +146,19 @@ TEST(MultiBodyRun, TheCommandLineWritesTwelveModesThatOurReadersReadBack) {
   EXPECT_NE(out.find("Body number: N=   2"), std::string::npos);
   EXPECT_NE(out.find("two_b_mesh.gdf"), std::string::npos);
   EXPECT_TRUE(fs::exists(folder / "out" / "two_b_mesh.gdf"));
+
+  // The time-domain stepper runs one body: it refuses these tables rather than read their
+  // first 6 x 6 block as a body of its own.
+  const fs::path sim = write(folder / "sim.toml",
+                             "[tables]\nprefix = \"" + (folder / "out" / "two").string() +
+                                 "\"\n[body]\nmass = 2000.0\nradii_of_gyration = [0.5, 0.5, 0.5]\n"
+                                 "[simulation]\nduration = 10.0\ntime_step = 0.01\n"
+                                 "[waves]\ntype = \"regular\"\namplitude = 0.1\nperiod = 5.0\n"
+                                 "heading = 30.0\n[output]\nfile = \"sim.csv\"\n");
+  const CommandResult simulated = run_hydrobem("simulate \"" + sim.string() + "\"", folder);
+  EXPECT_NE(simulated.exit_code, 0);
+  EXPECT_NE(simulated.err.find("12 modes"), std::string::npos) << simulated.err;
+  EXPECT_FALSE(fs::exists(folder / "sim.csv"));
 }
 
 // The .pot route: the same two hemispheres as a WAMIT input set, NBODY = 2, each .gdf in body
