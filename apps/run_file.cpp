@@ -122,18 +122,11 @@ std::vector<std::string_view> dimensions_of(meshes::GeneratorKind kind) {
 // keys the table may hold.
 void read_mesh(const TomlReader& r, const toml::table& t, const std::string& prefix,
                std::initializer_list<std::string_view> extra, MeshSpec& mesh) {
-  for (const auto& [key, node] : t) {
-    static constexpr std::string_view kMeshKeys[] = {
-        "file", "generator", "panels", "symmetry", "radius", "draft", "length", "beam",
-        "block_coefficient", "bilge_radius", "bow_length", "stern_length", "stern_fullness"};
-    const std::string_view k = key.str();
-    if (std::find(std::begin(kMeshKeys), std::end(kMeshKeys), k) != std::end(kMeshKeys)) continue;
-    if (std::find(extra.begin(), extra.end(), k) != extra.end()) continue;
-    std::string expected;
-    for (std::string_view e : kMeshKeys) expected += std::string(expected.empty() ? "" : ", ") + std::string(e);
-    for (std::string_view e : extra) expected += ", " + std::string(e);
-    r.fail(node, TomlReader::dotted(prefix, k), "unknown key (expected one of: " + expected + ")");
-  }
+  std::vector<std::string_view> keys = {
+      "file", "generator", "panels", "symmetry", "radius", "draft", "length", "beam",
+      "block_coefficient", "bilge_radius", "bow_length", "stern_length", "stern_fullness"};
+  keys.insert(keys.end(), extra.begin(), extra.end());
+  r.only_keys(t, prefix, keys);
   auto& d = mesh.dimensions;
   const std::pair<std::string_view, std::optional<double>*> dimensions[] = {
       {"radius", &d.radius}, {"draft", &d.draft}, {"length", &d.length}, {"beam", &d.beam},

@@ -48,6 +48,11 @@ void TomlReader::fail(const toml::node& node, std::string_view key, std::string_
 
 void TomlReader::only_keys(const toml::table& table, std::string_view prefix,
                            std::initializer_list<std::string_view> allowed) const {
+  only_keys(table, prefix, std::vector<std::string_view>(allowed));
+}
+
+void TomlReader::only_keys(const toml::table& table, std::string_view prefix,
+                           const std::vector<std::string_view>& allowed) const {
   for (const auto& [key, value] : table) {
     if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
     std::string expected;

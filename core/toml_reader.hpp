@@ -59,6 +59,8 @@ class TomlReader {
   // Rejects the first key of `table` that is not in `allowed`: "unknown key (expected one of: ...)".
   void only_keys(const toml::table& table, std::string_view prefix,
                  std::initializer_list<std::string_view> allowed) const;
+  void only_keys(const toml::table& table, std::string_view prefix,
+                 const std::vector<std::string_view>& allowed) const;
 
   // A sub-table; nullptr when absent.
   const toml::table* table(const toml::table& parent, std::string_view prefix, std::string_view key) const;
