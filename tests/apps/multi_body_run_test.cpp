@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "apps/run_file.hpp"
 #include "apps/run_pipeline.hpp"
@@ -18,6 +20,7 @@
 #include "rao/netcdf_dataset.hpp"
 #include "rao/wamit_reader.hpp"
 #include "tests/apps/cli_runner.hpp"
+#include "tests/rao/python_reader.hpp"
 
 namespace hydrobem::test {
 namespace {
@@ -146,6 +149,22 @@ TEST(MultiBodyRun, TheCommandLineWritesTwelveModesThatOurReadersReadBack) {
   EXPECT_NE(out.find("Body number: N=   2"), std::string::npos);
   EXPECT_NE(out.find("two_b_mesh.gdf"), std::string::npos);
   EXPECT_TRUE(fs::exists(folder / "out" / "two_b_mesh.gdf"));
+  // The .out as WEC-Sim's BEMIO reads it (tests/rao/read_like_bemio_wamit.py): two bodies named
+  // after their .gdf, each at its XBODY, A and B of all 12 modes as the .1 gives them.
+  if (test_python::available("json")) {
+    const fs::path script = fs::path(HYDROBEM_TEST_DATA).parent_path() / "rao" / "read_like_bemio_wamit.py";
+    const nlohmann::json bemio =
+        nlohmann::json::parse(test_python::run(script, (folder / "out" / "two.out").string()))["diffraction"];
+    ASSERT_FALSE(bemio.contains("error")) << bemio["error"];
+    EXPECT_EQ(bemio["Nb"], 2);
+    EXPECT_EQ(bemio["body"], nlohmann::json({"two_a_mesh", "two_b_mesh"}));
+    EXPECT_DOUBLE_EQ(bemio["cg"][1][0].get<double>(), 1.5);
+    // Translations, within and across the bodies: Abar = A / rho (L = 1).
+    for (const auto& [i, j] : {std::pair{2, 2}, std::pair{8, 2}, std::pair{6, 0}, std::pair{7, 1}}) {
+      const double abar = db.added_mass[0](i, j) / db.rho;
+      EXPECT_NEAR(bemio["A"][0][i][j].get<double>(), abar, 1e-6 * std::abs(abar)) << i << "," << j;
+    }
+  }
 
   // The time-domain stepper runs one body: it refuses these tables rather than read their
   // first 6 x 6 block as a body of its own.

@@ -82,6 +82,7 @@ def read(raw, ex_coeff):
     n_lines = len(raw)
     h = {"body": [], "Nf": 0, "Nb": 0, "cg": [], "Vo": [], "cb": [], "T": [], "w": []}
     khs = None
+    khs_all = []
     a, b, ainf = Grow(), Grow(), Grow()
     ex_ma, ex_ph = Grow(), Grow()
     drift = {"md_mc": Grow(), "md_cs": Grow(), "md_pi": Grow()}
@@ -106,8 +107,9 @@ def read(raw, ex_coeff):
         if "Center of Buoyancy (Xb,Yb,Zb):" in line:
             cb = numbers(after_colon(line))
             h["cb"].append([h["cg"][-1][i] + cb[i] for i in range(3)])
-        if "Hydrostatic and gravitational" in line:
+        if "Hydrostatic and gravitational" in line:  # one per body (BEMIO's Khs(:, :, body))
             khs = [[0.0] * 6 for _ in range(6)]
+            khs_all.append(khs)
             c3 = numbers(after_colon(raw[n + 1]))
             for j in range(3):
                 khs[2][2 + j] = c3[j]
@@ -195,16 +197,18 @@ def read(raw, ex_coeff):
     # normalizeBEM: sort by ascending frequency when the file is not.
     order = sorted(range(nf), key=lambda k: h["w"][k])
     modes = max(6, ex_ma.extent(2) if ex_ma.data else 6)
+    dofs = 6 * max(1, h["Nb"])  # BEMIO sizes A and B 6 Nb square (readWAMIT.m)
 
     def sort(table):
         return [table[k] for k in order]
 
     result = {
         "body": h["body"], "g": h.get("g"), "h": str(h.get("h")), "Nb": h["Nb"], "cg": h["cg"],
-        "Vo": h["Vo"], "cb": h["cb"], "Khs": khs, "Nf": nf, "Nh": nh, "theta": theta,
+        "Vo": h["Vo"], "cb": h["cb"], "Khs": khs if len(khs_all) <= 1 else khs_all,
+        "Nf": nf, "Nh": nh, "theta": theta,
         "T": [h["T"][k] for k in order], "w": [h["w"][k] for k in order],
-        "A": sort(a.dense((nf, 6, 6))), "B": sort(b.dense((nf, 6, 6))),
-        "Ainf": ainf.dense((6, 6)) if ainf.data else None,
+        "A": sort(a.dense((nf, dofs, dofs))), "B": sort(b.dense((nf, dofs, dofs))),
+        "Ainf": ainf.dense((dofs, dofs)) if ainf.data else None,
     }
     if ex_ma.data:
         ma = sort(ex_ma.dense((nf, nh, modes)))
