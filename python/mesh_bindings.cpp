@@ -109,13 +109,14 @@ py::array_t<bool> lid_array(const Mesh& mesh) {
 Mesh generate(const std::string& generator, std::size_t panels, bool symmetry,
               const py::kwargs& dimensions) {
   run::RunSpec spec;
-  spec.mesh.generator = meshes::generator_kind_from_string(generator);
-  spec.mesh.panels = panels;
-  spec.mesh.use_symmetry = symmetry;
+  run::BodySpec& body = spec.bodies.emplace_back();
+  body.mesh.generator = meshes::generator_kind_from_string(generator);
+  body.mesh.panels = panels;
+  body.mesh.use_symmetry = symmetry;
   for (const auto& [key, value] : dimensions) {
-    run::set_generator_dimension(spec.mesh, py::str(key).cast<std::string>(), value.cast<double>());
+    run::set_generator_dimension(body.mesh, py::str(key).cast<std::string>(), value.cast<double>());
   }
-  return run::build_mesh(spec).mesh;
+  return run::build_mesh(spec, body).mesh;
 }
 
 py::dict hydrostatics(const Mesh& mesh, double rho, double g, double mass,

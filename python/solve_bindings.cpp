@@ -103,23 +103,24 @@ run::RunSpec spec_from_objects(const py::kwargs& k) {
   };
   const auto has = [&](const char* key) { return !get(key).is_none(); };
   if (has("title")) spec.title = get("title").cast<std::string>();
-  spec.mesh.given = get("mesh").cast<meshes::Mesh>();
-  spec.mesh.use_symmetry = !has("symmetry") || get("symmetry").cast<bool>();
+  run::BodySpec& body = spec.bodies.emplace_back();  // one body (several: a run file's [[bodies]])
+  body.mesh.given = get("mesh").cast<meshes::Mesh>();
+  body.mesh.use_symmetry = !has("symmetry") || get("symmetry").cast<bool>();
   spec.omega = get("omega").cast<std::vector<double>>();
   spec.headings_deg = get("headings").cast<std::vector<double>>();
   if (has("depth")) spec.depth = get("depth").cast<double>();
   if (has("rho")) spec.rho = get("rho").cast<double>();
   if (has("g")) spec.g = get("g").cast<double>();
-  if (has("mass")) spec.mass.mass = get("mass").cast<double>();
-  spec.mass.cog = optional_vector<3>(get("cog").cast<std::optional<Eigen::VectorXd>>(), "mass.cog");
-  spec.mass.gyration_radii = optional_vector<3>(
+  if (has("mass")) body.mass.mass = get("mass").cast<double>();
+  body.mass.cog = optional_vector<3>(get("cog").cast<std::optional<Eigen::VectorXd>>(), "mass.cog");
+  body.mass.gyration_radii = optional_vector<3>(
       get("gyration_radii").cast<std::optional<Eigen::VectorXd>>(), "mass.gyration_radii");
-  spec.mass.inertia = get("inertia").cast<std::optional<Eigen::Matrix3d>>();
-  if (has("external_damping")) spec.external_damping = get("external_damping").cast<Eigen::MatrixXd>();
+  body.mass.inertia = get("inertia").cast<std::optional<Eigen::Matrix3d>>();
+  if (has("external_damping")) body.external_damping = get("external_damping").cast<Eigen::MatrixXd>();
   if (has("external_stiffness"))
-    spec.external_stiffness = get("external_stiffness").cast<Eigen::MatrixXd>();
+    body.external_stiffness = get("external_stiffness").cast<Eigen::MatrixXd>();
   if (has("quadratic_damping"))
-    spec.quadratic_damping = get("quadratic_damping").cast<Eigen::VectorXd>();
+    body.quadratic_damping = get("quadratic_damping").cast<Eigen::VectorXd>();
   if (has("wave_amplitude")) spec.wave_amplitude = get("wave_amplitude").cast<double>();
   if (has("lid")) spec.remove_irregular_frequencies = get("lid").cast<bool>();
   if (has("limits")) spec.frequency_limits = get("limits").cast<bool>();

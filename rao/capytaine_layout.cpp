@@ -217,8 +217,12 @@ CapytaineDataset build_dataset(const HydroDatabase& db, const NetcdfOptions& opt
   const auto n = static_cast<std::size_t>(db.modes);
   const std::size_t nf = db.omega.size();
   const std::size_t nh = db.heading_deg.size();
-  const std::string body =
+  std::string body =
       !options.body_name.empty() ? options.body_name : (!db.name.empty() ? db.name : "body");
+  if (!db.bodies.empty()) {  // Capytaine names a Multibody "a+b+..."
+    body.clear();
+    for (const HydroDatabase::Body& b : db.bodies) body += (body.empty() ? "" : "+") + b.name;
+  }
 
   // Global attributes.
   w.text(kGlobal, "creation_of_dataset", iso_time_now());
@@ -234,7 +238,7 @@ CapytaineDataset build_dataset(const HydroDatabase& db, const NetcdfOptions& opt
   const int d_rad = w.dimension("radiating_dof", n);
   const int d_inf = w.dimension("influenced_dof", n);
   std::vector<std::string> labels;
-  for (std::size_t m = 0; m < n; ++m) labels.push_back(dof_label(m));
+  for (std::size_t m = 0; m < n; ++m) labels.push_back(dof_label(m, db));
   w.doubles("omega", {d_omega}, db.omega, "Radial frequency", "rad/s");
   const std::string coordinates = "body_name g rho water_depth";
   if (options.include_period) {
@@ -360,6 +364,23 @@ CapytaineDataset build_dataset(const HydroDatabase& db, const NetcdfOptions& opt
 
 std::string dof_label(std::size_t mode) {
   return mode < kRigidDofNames.size() ? kRigidDofNames[mode] : "mode_" + std::to_string(mode + 1);
+}
+
+std::string dof_label(std::size_t mode, const HydroDatabase& db) {
+  if (!db.bodies.empty()) return db.bodies[mode / 6].name + "__" + kRigidDofNames[mode % 6];
+  return dof_label(mode);
+}
+
+std::optional<std::size_t> mode_of_label(const std::string& label, std::vector<std::string>& bodies) {
+  if (const std::size_t split = label.rfind("__"); split != std::string::npos && split > 0) {
+    const auto dof = mode_of_label(label.substr(split + 2));
+    if (!dof || *dof >= kRigidDofNames.size()) return std::nullopt;
+    const std::string name = label.substr(0, split);
+    auto found = std::find(bodies.begin(), bodies.end(), name);
+    if (found == bodies.end()) found = bodies.insert(bodies.end(), name);
+    return 6 * static_cast<std::size_t>(found - bodies.begin()) + *dof;
+  }
+  return mode_of_label(label);
 }
 
 std::optional<std::size_t> mode_of_label(const std::string& label) {

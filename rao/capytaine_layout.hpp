@@ -10,7 +10,8 @@
 //               for a rigid body), complex (2)
 //   coordinates omega (rad/s), period (s, along omega), wave_direction (RADIANS), radiating_dof and
 //               influenced_dof (strings "Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw", then
-//               "mode_7", ... for generalised modes),
+//               "mode_7", ... for generalised modes; for several bodies "NAME__Surge", ...,
+//               Capytaine's names of a Multibody's dofs, and body_name "a+b", its name),
 //               complex (strings "re", "im"); scalars rho (kg/m^3), g (m/s^2), water_depth
 //               (m, inf for deep water as Capytaine stores it) and body_name (string)
 //   added_mass, radiation_damping   (omega, radiating_dof, influenced_dof)          SI
@@ -113,7 +114,13 @@ CapytaineDataset capytaine_dataset(const HydroDatabase& db, const NetcdfOptions&
 
 // Capytaine's label of a 0-based mode: "Surge" ... "Yaw", then "mode_7", "mode_8", ...
 std::string dof_label(std::size_t mode);
+// For the database's modes: with several bodies (db.bodies) "NAME__Surge" ..., Capytaine's names
+// of a Multibody's dofs (the body's name, two underscores, the dof's name); else dof_label(mode).
+std::string dof_label(std::size_t mode, const HydroDatabase& db);
 // Its inverse, case-insensitive (BEMIO lowers the labels too); nullopt when unknown.
 std::optional<std::size_t> mode_of_label(const std::string& label);
+// With "NAME__Dof" labels too: NAME is looked up in `bodies` (the names in order of first
+// appearance), which is extended with a name not met before; mode 6 (body index) + dof.
+std::optional<std::size_t> mode_of_label(const std::string& label, std::vector<std::string>& bodies);
 
 }  // namespace hydrobem::rao

@@ -250,14 +250,15 @@ class DatasetReader {
 };
 
 // Modes of the DOF labels of `name` (radiating_dof or influenced_dof).
-std::vector<std::size_t> read_dof_modes(const DatasetReader& r, const std::string& name) {
+std::vector<std::size_t> read_dof_modes(const DatasetReader& r, const std::string& name,
+                                        std::vector<std::string>& bodies) {
   std::vector<std::size_t> modes;
   for (const auto& label : r.strings(name)) {
-    const auto mode = mode_of_label(label);
+    const auto mode = mode_of_label(label, bodies);
     if (!mode) {
       throw InputError(r.file(), 0, name,
                        "unknown DOF label '" + label + "' (expected Surge, Sway, Heave, Roll, " +
-                           "Pitch, Yaw or mode_N for N > 6)");
+                           "Pitch, Yaw, mode_N for N > 6, or BODY__Surge ... for several bodies)");
     }
     modes.push_back(*mode);
   }
@@ -286,8 +287,14 @@ HydroDatabase read_dataset(int ncid, const std::string& file, const fs::path& pa
   const std::string fdim = omega_dims.front();
   const Array omega = r.array("omega", {fdim});
 
-  const std::vector<std::size_t> rad_modes = read_dof_modes(r, "radiating_dof");
-  const std::vector<std::size_t> inf_modes = read_dof_modes(r, "influenced_dof");
+  std::vector<std::string> bodies;  // the body names of "NAME__Dof" labels, in order
+  const std::vector<std::size_t> rad_modes = read_dof_modes(r, "radiating_dof", bodies);
+  const std::vector<std::size_t> inf_modes = read_dof_modes(r, "influenced_dof", bodies);
+  for (const std::string& body : bodies) {
+    db.bodies.emplace_back();
+    db.bodies.back().name = body;
+  }
+  if (bodies.size() == 1) db.bodies.clear();  // one named body: a plain database of 6 modes
   // At least the 6 rigid-body modes, as BEMIO reads it; DOFs absent from the file stay zero.
   db.modes = static_cast<int>(
       std::max({kRigidModes, *std::max_element(rad_modes.begin(), rad_modes.end()) + 1,

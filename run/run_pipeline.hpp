@@ -34,9 +34,9 @@
 
 namespace hydrobem::run {
 
-// The mesh the run describes, as stored (half when the generator makes use of symmetry), with
-// its transform applied or put in place (MeshSpec::body_frame). Also returns the preset mass
-// properties of the esso-osaka generator.
+// The mesh of one body of the run, as stored (half when the generator makes use of symmetry),
+// with its transform applied or put in place (MeshSpec::body_frame). Also returns the preset
+// mass properties of the esso-osaka generator.
 struct BuiltMesh {
   meshes::Mesh mesh;
   // With a body frame: the body in its own axes, moved vertically so that the free surface is
@@ -44,19 +44,21 @@ struct BuiltMesh {
   std::optional<meshes::Mesh> body_axes;
   std::optional<meshes::MassProperties> preset_mass;
 };
-BuiltMesh build_mesh(const RunSpec& spec);
+BuiltMesh build_mesh(const RunSpec& spec, const BodySpec& body);
 
 // The main dimensions of a run file's wetted hull (meshes::wetted_main_dimensions of its mesh
-// as built): what an experiment whose [ship] names the run file but states no length_m, beam_m
+// as built; of its first body when it has several): what an experiment whose [ship] names the run file but states no length_m, beam_m
 // and draft_m gives the passing-ship suction (`hydrobem diagnose`, python's diagnose).
 meshes::MainDimensions run_file_main_dimensions(const std::filesystem::path& run_file);
 
 struct RunResult {
-  meshes::Mesh mesh;                  // as solved (stored half or quarter when symmetric)
-  std::size_t body_panels = 0;        // of the full body
+  meshes::Mesh mesh;                  // as solved (stored half or quarter when symmetric); for
+                                      // several bodies, their placed meshes joined into one
+  std::vector<meshes::Mesh> body_meshes;  // several bodies: each placed mesh (written apart)
+  std::size_t body_panels = 0;        // of the full body (of all bodies)
   std::size_t lid_panels = 0;         // of the full body, generated or from the mesh
   std::size_t unknowns = 0;           // per symmetry class, as solved
-  meshes::Hydrostatics hydrostatics;
+  std::vector<meshes::Hydrostatics> hydrostatics;  // one per body, about its origin
   rao::HydroDatabase database;        // solved frequencies only, RAOs filled in
   std::vector<panel::FailedFrequency> failed;
   rao::RaoSweepSummary raos;
