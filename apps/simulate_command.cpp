@@ -1,6 +1,7 @@
 // `hydrobem simulate SIM.toml [--quiet] [--json]`: the time-domain stepper (timedomain/).
 // Reads the simulation file (timedomain/simulation_file.hpp), runs it, writes the CSV time series
 // and the SVG plots named in [output], and prints a summary: radiation memory, fit quality, the
+// radiation model used (state space or direct convolution) and why,
 // Kramers-Kronig check, the step-size check, the mean drift force and the largest motions.
 // Warnings go to stderr.
 //
@@ -42,7 +43,11 @@ void run_simulate(const SimulateArguments& args) {
   for (const auto& warning : run.warnings) print_warning(warning);
   timedomain::Vector6d largest = timedomain::Vector6d::Zero();
   for (const auto& x : run.result.position) largest = largest.cwiseMax(x.cwiseAbs());
-  const auto& radiation = run.body.radiation;
+  const auto& radiation = run.fit;
+  const bool convolved = run.radiation.used == timedomain::RadiationModelKind::Convolution;
+  const auto error_json = [](const timedomain::PredictedRaoError& e) {
+    return nlohmann::json{{"amplitude", e.amplitude}, {"phase_deg", e.phase_deg}, {"text", e.describe()}};
+  };
   if (args.json) {
     nlohmann::json summary = {
         {"file", args.file},
@@ -51,8 +56,13 @@ void run_simulate(const SimulateArguments& args) {
         {"time_step_s", sim.stepper.time_step},
         {"largest_stable_step_s", run.result.stability.largest_stable_step},
         {"memory_duration_s", run.memory.memory_duration},
+        {"radiation_model", timedomain::to_string(run.radiation.used)},
+        {"radiation_model_reason", run.radiation.reason},
+        {"state_space_rao_error", run.fit.empty() ? nlohmann::json() : error_json(run.radiation.state_space)},
+        {"convolution_rao_error", run.radiation.convolution_evaluated ? error_json(run.radiation.convolution) : nlohmann::json()},
+        {"convolution_lags", convolved ? run.body.convolution.lags : 0},
+        {"convolution_passivity_margin", convolved ? nlohmann::json(run.body.convolution.passivity_margin) : nlohmann::json()},
         {"radiation_states", radiation.size()},
-        {"radiation_model", "passive state space (band-pass terms, semi-definite weights)"},
         {"fit_damping_error", radiation.worst_damping_error},
         {"fit_added_mass_error", radiation.worst_added_mass_error},
         {"passivity_margin", radiation.passivity_margin},
@@ -70,7 +80,9 @@ void run_simulate(const SimulateArguments& args) {
   if (args.quiet) return;
   std::cout << "simulated " << sim.stepper.duration << " s in " << run.result.steps << " steps of " << sim.stepper.time_step
             << " s (stable up to " << run.result.stability.largest_stable_step << " s) in " << seconds << " s\n"
-            << "radiation memory " << run.memory.memory_duration << " s: " << radiation.brief_report() << "\n"
+            << "radiation memory " << run.memory.memory_duration << " s"
+            << (run.fit.empty() ? std::string() : ", state-space fit: " + radiation.brief_report()) << "\n"
+            << "radiation model: " << run.radiation.reason << "\n"
             << "Kramers-Kronig error per mode:";
   for (int i = 0; i < 6; ++i) std::cout << ' ' << run.memory.kramers_kronig_error[i];
   if (drift) {

@@ -6,6 +6,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,9 +83,10 @@ class Dynamics {
         external_(external),
         excitation_(excitation) {}
 
-  // dz/dt = p z + u . xdot and mu += lambda u Re(c z), in real arithmetic, per state.
-  void derivative(double t, const State& y, State& d) const {
-    Vector6d memory = Vector6d::Zero();
+  // dz/dt = p z + u . xdot and mu += lambda u Re(c z), in real arithmetic, per state; `convolved`
+  // (the direct convolution's force at this stage) is added to mu when given.
+  void derivative(double t, const State& y, State& d, const Vector6d* convolved = nullptr) const {
+    Vector6d memory = convolved ? *convolved : Vector6d::Zero();
     const double *p = y.p.data(), *q = y.q.data();
     double *dp = d.p.data(), *dq = d.q.data();
     for (const auto& term : radiation_.terms) {
@@ -367,6 +369,28 @@ SimulationResult simulate(const BodyModel& body, const ExternalForces& external,
   }
 
   const Dynamics dynamics(body, external, excitation);
+  std::optional<ConvolutionMemory> convolution;
+  if (!body.convolution.empty()) {
+    HYDROBEM_VERIFY(body.radiation.empty(), "a body with both a state-space radiation model and a direct convolution");
+    if (std::abs(body.convolution.time_step - dt) > 1e-12 * dt) {
+      std::ostringstream m;
+      m << "value " << dt << " s: the radiation convolution was built for time_step " << body.convolution.time_step << " s";
+      throw InputError("", 0, "simulation.time_step", m.str());
+    }
+    convolution.emplace(body.convolution);
+    if (body.convolution.passivity_margin < -kConvolutionPassivityTolerance) {
+      std::ostringstream w;
+      w << "the direct convolution's B(w) is not positive semi-definite everywhere (smallest eigenvalue of the scaled B_conv "
+        << body.convolution.passivity_margin << " between the first table frequency and pi / dt): it can feed energy into the body there";
+      result.warnings.push_back(w.str());
+    }
+  }
+  Vector6d convolved = Vector6d::Zero();
+  const auto memory_force = [&](int half_steps, const State& stage) -> const Vector6d* {
+    if (!convolution) return nullptr;
+    convolved = convolution->force(half_steps, stage.v);
+    return &convolved;
+  };
   const auto terms = static_cast<Eigen::Index>(body.radiation.size());
   State y, k1, k2, k3, k4, stage;
   y.x = options.initial_position;
@@ -390,14 +414,15 @@ SimulationResult simulate(const BodyModel& body, const ExternalForces& external,
   record(0.0);
   for (std::size_t step = 1; step <= steps; ++step) {
     const double t = static_cast<double>(step - 1) * dt;
-    // Classical RK4 (Kutta 1901).
-    dynamics.derivative(t, y, k1);
+    // Classical RK4 (Kutta 1901); the direct convolution's sums are formed once per step.
+    if (convolution) convolution->begin_step(y.v);
+    dynamics.derivative(t, y, k1, memory_force(0, y));
     advance(y, 0.5 * dt, k1, stage);
-    dynamics.derivative(t + 0.5 * dt, stage, k2);
+    dynamics.derivative(t + 0.5 * dt, stage, k2, memory_force(1, stage));
     advance(y, 0.5 * dt, k2, stage);
-    dynamics.derivative(t + 0.5 * dt, stage, k3);
+    dynamics.derivative(t + 0.5 * dt, stage, k3, memory_force(1, stage));
     advance(y, dt, k3, stage);
-    dynamics.derivative(t + dt, stage, k4);
+    dynamics.derivative(t + dt, stage, k4, memory_force(2, stage));
     y.x += dt / 6.0 * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x);
     y.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
     y.p += dt / 6.0 * (k1.p + 2.0 * k2.p + 2.0 * k3.p + k4.p);

@@ -5,7 +5,10 @@
 //   (M + A_inf) xddot + int_0^t K(t - tau) xdot(tau) dtau + C x = F_exc(t) + F_ext(x, xdot)
 //
 // A_inf sits in the mass matrix; the convolution is the fitted state-space model
-// (timedomain/radiation_state_space.hpp), whose states are integrated together with x and xdot.
+// (timedomain/radiation_state_space.hpp), whose states are integrated together with x and xdot,
+// or the direct convolution sum of the table's K(t) (timedomain/radiation_convolution.hpp) over
+// the past velocities. The stability check below covers the state-space model; with the direct
+// convolution it covers the body without radiation memory (the kernel's passivity is reported).
 // Units SI; x = (surge, sway, heave in m; roll, pitch, yaw in rad) of the body origin.
 //
 // Integrator: classical fixed-step Runge-Kutta of order 4 on the whole state (x, xdot, z). Before
@@ -28,6 +31,7 @@
 
 #include "timedomain/external_forces.hpp"
 #include "timedomain/force_series.hpp"
+#include "timedomain/radiation_convolution.hpp"
 #include "timedomain/radiation_state_space.hpp"
 
 namespace hydrobem::timedomain {
@@ -37,6 +41,9 @@ struct BodyModel {
   Matrix6d added_mass_infinite = Matrix6d::Zero();  // A_inf
   Matrix6d restoring = Matrix6d::Zero();            // C: hydrostatic (+ gravitational) restoring
   RadiationStateSpace radiation;                    // empty = no radiation memory
+  // The direct convolution of the table's K(t) (radiation_convolution.hpp), used instead of
+  // `radiation` when not empty (then `radiation` must be empty); built for the run's time step.
+  RadiationConvolution convolution;
 };
 
 struct StepperOptions {
@@ -61,6 +68,10 @@ struct StepperOptions {
 
 inline constexpr double kUnstableGrowth = 0.01;
 inline constexpr double kTranslationLimitLengths = 100.0;
+// The direct convolution is reported as not passive below this (smallest eigenvalue of its scaled
+// B_conv(w); the discrete transform of a semi-definite B is semi-definite only to the trapezoid's
+// and the truncation's error).
+inline constexpr double kConvolutionPassivityTolerance = 0.02;
 
 // The external forces linearised at a state (central differences): F ~ F0 - K dx - D dv.
 struct LinearisedForces {

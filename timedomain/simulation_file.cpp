@@ -188,7 +188,7 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
 
   if (const toml::table* t = r.table(root, "", "radiation")) {
     r.only_keys(*t, "radiation", {"memory_duration", "memory_tolerance", "remove_spikes", "infinite_added_mass",
-                                  "terms_per_decade", "term_damping"});
+                                  "terms_per_decade", "term_damping", "model"});
     RetardationOptions& memory = sim.radiation;
     memory.memory_duration = r.number(*t, "radiation", "memory_duration").value_or(memory.memory_duration);
     memory.memory_tolerance = r.number(*t, "radiation", "memory_tolerance").value_or(memory.memory_tolerance);
@@ -197,6 +197,7 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
         r.choice(*t, "radiation", "infinite_added_mass", &infinite_added_mass_from_string).value_or(memory.infinite_added_mass);
     sim.fit.terms_per_decade = static_cast<int>(r.integer(*t, "radiation", "terms_per_decade").value_or(sim.fit.terms_per_decade));
     sim.fit.term_damping = r.number(*t, "radiation", "term_damping").value_or(sim.fit.term_damping);
+    sim.radiation_model = r.choice(*t, "radiation", "model", &radiation_model_kind_from_string).value_or(sim.radiation_model);
     r.checked(*t, "", [&] { memory.validate(), sim.fit.validate(); });
   }
 

@@ -10,7 +10,8 @@
 //                 was computed with, the difference adds -m g (z_g - VCG) to C44 and C55
 //   [radiation]   memory_duration, memory_tolerance, remove_spikes, infinite_added_mass
 //                 ("table" | "ogilvie"), terms_per_decade, term_damping (the passive fit,
-//                 timedomain/radiation_state_space.hpp)
+//                 timedomain/radiation_state_space.hpp), model ("automatic" | "state_space" |
+//                 "convolution": timedomain/radiation_model_choice.hpp)
 //   [simulation]  duration, time_step, output_every, initial_position [6], initial_velocity [6],
 //                 kinematics ("small_angle" | "exact"), allow_unstable (run a linearised system
 //                 that grows), max_translation (m), max_rotation (rad) (timedomain/cummins_stepper.hpp)
@@ -44,6 +45,7 @@
 #include "timedomain/cummins_stepper.hpp"
 #include "timedomain/drift_force.hpp"
 #include "timedomain/external_forces.hpp"
+#include "timedomain/radiation_model_choice.hpp"
 #include "timedomain/radiation_state_space.hpp"
 #include "timedomain/retardation.hpp"
 #include "timedomain/wave_excitation.hpp"
@@ -78,6 +80,7 @@ struct SimulationFile {
   double center_of_gravity_z = 0.0;        // m
   RetardationOptions radiation;
   StateSpaceOptions fit;
+  RadiationModelKind radiation_model = RadiationModelKind::Automatic;
   StepperOptions stepper;
   WaveInput waves;
   ExternalForces external;

@@ -122,6 +122,72 @@ ForceSeries with_external_force(const SimulationFile& sim, const ForceSeries* wa
   return sum;
 }
 
+// A model's distance from the criterion: 1 = at the tolerance (radiation_model_choice.hpp).
+double score(const PredictedRaoError& e) { return std::max(e.amplitude / kRaoAmplitudeTolerance, e.phase_deg / kRaoPhaseToleranceDeg); }
+
+// Fits the state-space model and, where the choice needs it, builds the direct convolution; puts
+// the chosen one into run.body (radiation_model_choice.hpp states the criterion).
+RadiationChoice choose_radiation_model(SimulationRun& run, const SimulationFile& sim, const FitBody& fit_body) {
+  RadiationChoice choice;
+  choice.asked = sim.radiation_model;
+  if (choice.asked != RadiationModelKind::Convolution) {
+    run.fit = fit_radiation_state_space(run.memory, sim.fit, fit_body);
+    append(run.warnings, run.fit.warnings);
+    choice.state_space = predicted_rao_error(run.memory, fit_body, [&](double w) { return run.fit.transfer(w); }, run.fit.added_mass_infinite);
+  }
+  RadiationConvolution convolution;
+  const bool step_allows = sim.stepper.time_step <= largest_convolution_step(run.memory);
+  const bool need_convolution = choice.asked == RadiationModelKind::Convolution ||
+                                (choice.asked == RadiationModelKind::Automatic && !choice.state_space.accurate() && step_allows);
+  if (need_convolution) {
+    convolution = radiation_convolution(run.memory, sim.stepper.time_step);
+    choice.convolution_evaluated = true;
+    choice.convolution = predicted_rao_error(run.memory, fit_body, [&](double w) { return convolution.transfer(w); }, convolution.added_mass_infinite);
+  }
+  std::ostringstream reason;
+  const std::string tolerance = "1 % / 2 deg";
+  switch (choice.asked) {
+    case RadiationModelKind::StateSpace:
+      choice.used = RadiationModelKind::StateSpace;
+      reason << "state space, as asked (radiation.model = state_space): " << choice.state_space.describe();
+      break;
+    case RadiationModelKind::Convolution:
+      choice.used = RadiationModelKind::Convolution;
+      reason << "direct convolution, as asked (radiation.model = convolution): " << choice.convolution.describe();
+      break;
+    case RadiationModelKind::Automatic:
+      if (choice.state_space.accurate()) {
+        choice.used = RadiationModelKind::StateSpace;
+        reason << "state space: its " << choice.state_space.describe() << " (tolerance " << tolerance << ")";
+      } else if (!step_allows) {
+        choice.used = RadiationModelKind::StateSpace;
+        reason << "state space: its " << choice.state_space.describe() << ", beyond " << tolerance
+               << "; the direct convolution was not considered: it needs time_step <= pi / w_N = " << largest_convolution_step(run.memory) << " s";
+      } else if (score(choice.convolution) < score(choice.state_space)) {
+        choice.used = RadiationModelKind::Convolution;
+        reason << "direct convolution of the table's K(t): the state-space model's " << choice.state_space.describe()
+               << ", beyond " << tolerance << "; the convolution's " << choice.convolution.describe();
+      } else {
+        choice.used = RadiationModelKind::StateSpace;
+        reason << "state space: its " << choice.state_space.describe() << ", beyond " << tolerance
+               << ", is still closer than the direct convolution's (" << choice.convolution.describe() << ")";
+      }
+      break;
+  }
+  choice.reason = reason.str();
+  const PredictedRaoError& used = choice.used == RadiationModelKind::StateSpace ? choice.state_space : choice.convolution;
+  if (!used.accurate())
+    run.warnings.push_back("the radiation model's steady state differs from the table's RAO beyond " + tolerance + ": " + choice.reason);
+  if (choice.used == RadiationModelKind::StateSpace) {
+    run.body.radiation = run.fit;
+    run.body.added_mass_infinite = run.fit.added_mass_infinite;
+  } else {
+    run.body.convolution = std::move(convolution);
+    run.body.added_mass_infinite = run.body.convolution.added_mass_infinite;
+  }
+  return choice;
+}
+
 }  // namespace
 
 SimulationRun run_simulation(const SimulationFile& sim) {
@@ -147,9 +213,7 @@ SimulationRun run_simulation(const SimulationFile& sim) {
   // The fit is weighted at this body's natural frequencies (springs and moorings included).
   const LinearisedForces at_rest = linearise(sim.external, sim.stepper.initial_position, sim.stepper.initial_velocity);
   const FitBody fit_body{run.body.mass, run.body.restoring + at_rest.stiffness, at_rest.damping, table.excitation};
-  run.body.radiation = fit_radiation_state_space(run.memory, sim.fit, fit_body);
-  run.body.added_mass_infinite = run.body.radiation.added_mass_infinite;
-  append(run.warnings, run.body.radiation.warnings);
+  run.radiation = choose_radiation_model(run, sim, fit_body);
 
   std::vector<std::string> wave_warnings;
   WaveForces forces = build_wave_forces(sim, table, wave_warnings);

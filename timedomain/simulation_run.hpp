@@ -1,6 +1,7 @@
 #pragma once
 // One simulation from a parsed simulation file: read the tables, build the radiation memory and
-// its state-space model, assemble the body (M, A_inf, C), build the excitation (first order,
+// its state-space model, choose between it and the direct convolution of K(t)
+// (radiation_model_choice.hpp), assemble the body (M, A_inf, C), build the excitation (first order,
 // plus the second-order drift on the same grid when [drift] is given, plus the [external_force]
 // series), step, and keep every warning (as data, in the order they arose) for the caller to show.
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "timedomain/cummins_stepper.hpp"
+#include "timedomain/radiation_model_choice.hpp"
 #include "timedomain/radiation_state_space.hpp"
 #include "timedomain/retardation.hpp"
 #include "timedomain/simulation_file.hpp"
@@ -17,6 +19,8 @@ namespace hydrobem::timedomain {
 struct SimulationRun {
   BodyModel body;
   RetardationFunctions memory;
+  RadiationStateSpace fit;  // the passive state-space fit (empty when radiation.model = "convolution")
+  RadiationChoice radiation;  // which model the body uses (body.radiation or body.convolution) and why
   SimulationResult result;
   ForceSeries drift;  // the second-order drift force applied (N; N m), empty without [drift]
   std::vector<std::string> warnings;

@@ -1,10 +1,12 @@
 // `hydrobem simulate` refuses results that cannot be right (issue 21): a linearised system that
-// grows, and motions beyond any physical size, end with a non-zero exit and no result file.
+// grows, and motions beyond any physical size, end with a non-zero exit and no result file; its
+// summary names the radiation model used and why.
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/apps/cli_runner.hpp"
 
@@ -44,6 +46,20 @@ TEST(SimulateCommand, AllowedToRunUnstableStillRefusesMotionsBeyondAPhysicalSize
   EXPECT_NE(result.exit_code, 0);
   EXPECT_NE(result.err.find("beyond any physical size"), std::string::npos) << result.err;
   EXPECT_FALSE(std::filesystem::exists(scratch / "capsize.csv"));
+}
+
+TEST(SimulateCommand, TheSummarySaysWhichRadiationModelWasUsedAndWhy) {
+  const auto scratch = scratch_folder();
+  const CommandResult json = run_hydrobem("simulate \"" + test_data("timedomain/semi_fallback.toml").string() + "\" --json", scratch);
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json summary = nlohmann::json::parse(json.out);
+  EXPECT_EQ(summary.at("radiation_model"), "convolution");
+  EXPECT_NE(summary.at("radiation_model_reason").get<std::string>().find("beyond 1 % / 2 deg"), std::string::npos);
+  EXPECT_GT(summary.at("state_space_rao_error").at("amplitude").get<double>(), summary.at("convolution_rao_error").at("amplitude").get<double>());
+  EXPECT_GT(summary.at("convolution_lags").get<int>(), 0);
+  const CommandResult text = run_hydrobem("simulate \"" + test_data("timedomain/semi_fallback.toml").string() + "\"", scratch);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("radiation model: direct convolution of the table's K(t)"), std::string::npos) << text.out;
 }
 
 }  // namespace

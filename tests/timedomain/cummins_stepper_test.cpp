@@ -368,7 +368,8 @@ struct TableCase {
   double time_step, duration;
   std::vector<std::size_t> frequencies;  // table indices
   std::vector<double> headings_deg;
-  double amplitude_tolerance;  // relative; the issue asks for 0.01 (docs/timedomain.md says where it is not met)
+  double amplitude_tolerance;  // relative; the issue asks for 0.01
+  bool convolution = false;    // the direct convolution of K(t) instead of the state-space fit
 };
 
 class SharedTables : public ::testing::TestWithParam<TableCase> {};
@@ -384,9 +385,15 @@ TEST_P(SharedTables, FreeFloatingIsPassiveStableBoundedAndFollowsTheRao) {
   body.restoring(4, 4) -= tc.mass * 9.81 * tc.zg;
   table.restoring = body.restoring;
   const RetardationFunctions memory = compute_retardation(table, {});
-  body.radiation = fit_radiation_state_space(memory, {}, FitBody{body.mass, body.restoring, Matrix6d::Zero(), table.excitation});
-  body.added_mass_infinite = body.radiation.added_mass_infinite;
-  EXPECT_GE(body.radiation.passivity_margin, -1e-9);
+  if (tc.convolution) {
+    body.convolution = radiation_convolution(memory, tc.time_step);
+    body.added_mass_infinite = body.convolution.added_mass_infinite;
+    EXPECT_GE(body.convolution.passivity_margin, -kConvolutionPassivityTolerance);
+  } else {
+    body.radiation = fit_radiation_state_space(memory, {}, FitBody{body.mass, body.restoring, Matrix6d::Zero(), table.excitation});
+    body.added_mass_infinite = body.radiation.added_mass_infinite;
+    EXPECT_GE(body.radiation.passivity_margin, -1e-9);
+  }
   StepperOptions options;
   options.time_step = tc.time_step;
   options.duration = tc.duration;
@@ -439,9 +446,11 @@ INSTANTIATE_TEST_SUITE_P(
                   Eigen::Vector3d(0.4, 0.4, 0.4), 0.05, 2000.0, {39, 59, 79}, {0.0}, 0.01},
         // IEA 15 MW VolturnUS-S semi (200 m water), mass rho V (V = 20206 m^3), COG 5 m down: 3 h.
         // Not at its heave resonance (~0.3 rad/s), where radiation damping alone leaves 3 h too short
-        // for the free heave to decay (-9 deg there). Heave at 0.4 rad/s is 1.9 % off: 2 % here.
+        // for the free heave to decay (-9 deg there). The state-space fit's heave at 0.4 rad/s is
+        // 1.9 % off (its RAO misses the table's by 2.9 % / 9 deg over the table, so `simulate`
+        // falls back, radiation_model_choice_test.cpp); the direct convolution of K(t) is tested.
         TableCase{"semi", "wamit/09_IEA15MW_VolturnUS-S_semi_h200/IEA-15-240-RWT-UMaineSemi", 1025.0, 1025.0 * 20206.0, -5.0,
-                  Eigen::Vector3d(30.0, 30.0, 35.0), 0.1, 10800.0, {7, 11, 19}, {0.0, -30.0}, 0.02}),
+                  Eigen::Vector3d(30.0, 30.0, 35.0), 0.1, 10800.0, {7, 11, 19}, {0.0, -30.0}, 0.01, true}),
     [](const ::testing::TestParamInfo<TableCase>& info) { return std::string(info.param.name); });
 
 }  // namespace

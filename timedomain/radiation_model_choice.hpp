@@ -1,0 +1,63 @@
+#pragma once
+// Which radiation model the stepper uses, and why (docs/timedomain.md, "The direct-convolution
+// fallback").
+//
+// Criterion: the steady state a model gives in regular waves is the RAO of its own impedance,
+//   xi_model(w) = Z_model(w)^-1 X(w),   Z_model = C - w^2 (M + A_inf + Im H(iw) / w) + i w (Re H(iw) + D),
+// with H the model's transfer function (radiation_state_space.hpp, radiation_convolution.hpp), against
+// the table's xi(w) = Z(w)^-1 X(w) for the same body (M, C + springs and mooring stiffness at rest, D
+// the linear damping: FitBody), at every table frequency and heading, in every mode whose response
+// there is at least kResponseFraction of that mode's largest over the table (the fit's weighting
+// criterion), leaving out the table frequencies where the table's B is not positive semi-definite
+// (irregular frequencies: no passive model follows the table there). A model is accurate when max |xi_model / xi - 1| <= kRaoAmplitudeTolerance and
+// max |arg(xi_model / xi)| <= kRaoPhaseToleranceDeg (the issue's 1 % and 2 deg). Without an
+// excitation table the body's response to a unit force in each mode is compared instead.
+//
+// Choice (RadiationModelKind::Automatic): the state-space model when it is accurate (it is passive
+// by construction and fastest); otherwise the direct convolution of the table's K(t) when that is
+// accurate or less wrong; otherwise the state-space model, with a warning that neither is.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "timedomain/radiation_state_space.hpp"
+#include "timedomain/retardation.hpp"
+
+namespace hydrobem::timedomain {
+
+inline constexpr double kRaoAmplitudeTolerance = 0.01;
+inline constexpr double kRaoPhaseToleranceDeg = 2.0;
+inline constexpr double kResponseFraction = 0.05;
+
+enum class RadiationModelKind { Automatic, StateSpace, Convolution };
+std::string to_string(RadiationModelKind kind);  // "automatic", "state_space", "convolution"
+RadiationModelKind radiation_model_kind_from_string(const std::string& text);  // throws InputError
+
+struct PredictedRaoError {
+  double amplitude = 0.0;  // max |xi_model / xi - 1|
+  double phase_deg = 0.0;  // max |arg(xi_model / xi)|
+  // Where each maximum is reached (mode 0..5, rad/s, heading index; -1 when nothing was compared).
+  int amplitude_mode = -1, phase_mode = -1;
+  double amplitude_omega = 0.0, phase_omega = 0.0;
+  int amplitude_heading = -1, phase_heading = -1;
+  bool accurate() const { return amplitude <= kRaoAmplitudeTolerance && phase_deg <= kRaoPhaseToleranceDeg; }
+  std::string describe() const;  // "RAO within 0.4 % (heave at 0.5 rad/s) and 0.3 deg (roll at 0.6 rad/s)"
+};
+
+// The criterion above for a model given by its H(iw) (6x6) and A_inf.
+PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const FitBody& body,
+                                      const std::function<Eigen::MatrixXcd(double)>& transfer,
+                                      const Eigen::MatrixXd& added_mass_infinite);
+
+struct RadiationChoice {
+  RadiationModelKind used = RadiationModelKind::StateSpace;  // StateSpace or Convolution
+  RadiationModelKind asked = RadiationModelKind::Automatic;
+  PredictedRaoError state_space;
+  bool convolution_evaluated = false;
+  PredictedRaoError convolution;
+  std::string reason;  // one sentence: which model and why
+};
+
+}  // namespace hydrobem::timedomain
