@@ -1,6 +1,7 @@
 // Time-domain stepper: steps per second with radiation memory for 6 modes (the passive
-// state-space model of timedomain/radiation_state_space.hpp), against the direct convolution
-// sum, the one-off stability check, the fit, and the slow-drift force.
+// state-space model of timedomain/radiation_state_space.hpp), against the direct convolution of
+// K(t) (the fallback, radiation_convolution.hpp), the one-off stability check, the fit, and the
+// slow-drift force.
 //
 //   build-<name>/bench/timedomain_bench
 //
@@ -16,6 +17,7 @@
 #include "rao/wamit_reader.hpp"
 #include "timedomain/cummins_stepper.hpp"
 #include "timedomain/drift_force.hpp"
+#include "timedomain/radiation_convolution.hpp"
 #include "timedomain/radiation_state_space.hpp"
 #include "timedomain/retardation.hpp"
 #include "timedomain/wave_excitation.hpp"
@@ -76,47 +78,43 @@ void BM_StateSpaceStepper600sAt25Hz(benchmark::State& state) {
 }
 BENCHMARK(BM_StateSpaceStepper600sAt25Hz)->Unit(benchmark::kMillisecond);
 
-// The alternative: the convolution sum mu_i = sum_j sum_k K_ij(k dt) xdot_j(t - k dt) dt over the
-// same memory at the same step, evaluated once per step (RK4 needs it at 4 stages, so this is a
-// lower bound on the cost of a direct-convolution stepper).
-void BM_DirectConvolutionPerStep(benchmark::State& state) {
+// The fallback: the same run with the direct convolution of the table's K(t)
+// (timedomain/radiation_convolution.hpp: two sums over the memory per step), kernel built once.
+void BM_ConvolutionStepper600sAt25Hz(benchmark::State& state) {
   const Fpso& f = fpso();
-  const double dt = 0.04;
-  const auto samples = static_cast<Eigen::Index>(f.memory.memory_duration / dt) + 1;
-  const auto pairs = static_cast<Eigen::Index>(f.memory.pairs.size());
-  Eigen::MatrixXd kernel(pairs, samples);
-  for (Eigen::Index k = 0; k < samples; ++k) kernel.col(k) = f.memory.at(static_cast<double>(k) * dt);
-  Eigen::MatrixXd history = Eigen::MatrixXd::Random(6, samples);  // xdot(t - k dt), a ring buffer
-  Eigen::Index head = 0;
+  StepperOptions options;
+  options.duration = 600.0;
+  options.time_step = 0.04;
+  BodyModel body = f.body;
+  body.radiation = {};
+  body.convolution = radiation_convolution(f.memory, options.time_step);
+  body.added_mass_infinite = body.convolution.added_mass_infinite;
+  const auto count = static_cast<Eigen::Index>(std::llround(options.duration / (0.5 * options.time_step))) + 1;
+  const ForceSeries force = components_excitation({{1.0, 2.0 * std::numbers::pi / 10.0, 135.0, 0.0}},
+                                                  ExcitationTable(f.table, "fpso"), 0.5 * options.time_step, count, 50.0);
   std::size_t steps = 0;
   for (auto _ : state) {
-    Vector6d mu = Vector6d::Zero();
-    for (Eigen::Index p = 0; p < pairs; ++p) {
-      const auto [i, j] = f.memory.pairs[static_cast<std::size_t>(p)];
-      double sum = 0.0;
-      for (Eigen::Index k = 0; k < samples; ++k) sum += kernel(p, k) * history(j, (head + k) % samples);
-      mu[i] += sum * dt;
-    }
-    head = (head + 1) % samples;
-    history.col(head) = mu;  // keep the loop honest
-    benchmark::DoNotOptimize(mu);
-    ++steps;
+    const SimulationResult result = simulate(body, f.external, &force, options);
+    benchmark::DoNotOptimize(result.position.back());
+    steps += result.steps;
   }
   state.counters["steps_per_second"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
-  state.counters["memory_samples"] = static_cast<double>(samples);
-  state.counters["pairs"] = static_cast<double>(pairs);
+  state.counters["lags"] = static_cast<double>(body.convolution.lags);
+  state.counters["pairs"] = static_cast<double>(body.convolution.pairs.size());
 }
-BENCHMARK(BM_DirectConvolutionPerStep);
+BENCHMARK(BM_ConvolutionStepper600sAt25Hz)->Unit(benchmark::kMillisecond);
 
-// The stability check alone (eigenvalues of the linearised system with every radiation state),
-// paid once per simulation.
+// The stability check alone, paid once per simulation: the energy bound holds for this body
+// (cummins_stepper.hpp), so the body's 12 eigenvalues and the radiation poles; with
+// dense_stability_check the whole linearised system (2 x states + 12) by LAPACK's dgeev.
 void BM_StabilityCheck(benchmark::State& state) {
   const Fpso& f = fpso();
   StepperOptions options;
   options.time_step = 0.04;
+  options.dense_stability_check = state.range(0) != 0;
   for (auto _ : state) benchmark::DoNotOptimize(check_step(f.body, f.external, options).largest_stable_step);
 }
-BENCHMARK(BM_StabilityCheck)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StabilityCheck)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Slow drift (Newman, geometric mean) of a 200-component JONSWAP sea over 600 s at 50 Hz (the
 // stepper's half-step grid at 25 Hz), from the FPSO's pressure-integrated drift table.

@@ -233,6 +233,35 @@ std::string likely_reason(const BodyModel& body, const LinearisedForces& forces,
   return reason.str();
 }
 
+// The energy bound (header): M + A_inf symmetric positive definite, the stiffness (restoring,
+// springs, mooring Jacobian) symmetric positive semi-definite, the symmetric part of the linear
+// damping positive semi-definite, and every radiation state's strength > 0.
+bool energy_bound_holds(const BodyModel& body, const LinearisedForces& forces) {
+  constexpr double kSymmetry = 1e-12;  // |K - K'| against |K|, the round-off of a symmetric matrix
+  const Matrix6d inertia = body.mass + body.added_mass_infinite;
+  const Matrix6d stiffness = body.restoring + forces.stiffness;
+  const auto symmetric = [](const Matrix6d& a) { return (a - a.transpose()).cwiseAbs().maxCoeff() <= kSymmetry * a.cwiseAbs().maxCoeff(); };
+  const auto smallest = [](const Matrix6d& a) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(0.5 * (a + a.transpose()), Eigen::EigenvaluesOnly).eigenvalues()[0]; };
+  if (!symmetric(inertia) || !symmetric(stiffness) || !(smallest(inertia) > 0.0)) return false;
+  // Semi-definite to round-off: a zero eigenvalue (a mode without restoring) computes as ~ -1e-16 |K|.
+  if (smallest(stiffness) < -kSymmetry * stiffness.cwiseAbs().maxCoeff()) return false;
+  if (smallest(forces.damping) < -kSymmetry * forces.damping.cwiseAbs().maxCoeff()) return false;
+  const RadiationLayout layout(body.radiation);
+  return std::all_of(layout.strengths.begin(), layout.strengths.end(), [](double lambda) { return lambda > 0.0; });
+}
+
+// The eigenvalues used where the energy bound holds: those of the body without radiation memory
+// and the radiation states' own poles p, conj(p) (header: coupling moves them by ~ zeta B / (M + A)).
+Eigen::VectorXcd separate_eigenvalues(const BodyModel& body, const LinearisedForces& forces) {
+  const RadiationLayout layout(body.radiation);
+  const Eigen::VectorXcd bare = system_eigenvalues(linear_system(body, forces, false));
+  Eigen::VectorXcd all(bare.size() + 2 * static_cast<Eigen::Index>(layout.terms.size()));
+  all.head(bare.size()) = bare;
+  Eigen::Index k = bare.size();
+  for (const auto& term : layout.terms) all[k++] = {term.a, term.b}, all[k++] = {term.a, -term.b};
+  return all;
+}
+
 }  // namespace
 
 std::string UnstableMode::describe() const {
@@ -278,9 +307,11 @@ double linear_energy(const BodyModel& body, const ExternalForces& external, cons
 StabilityCheck check_step(const BodyModel& body, const ExternalForces& external, const StepperOptions& options) {
   options.validate();
   const LinearisedForces forces = linearise(external, options.initial_position, options.initial_velocity);
-  const Eigen::VectorXcd eigenvalues = system_eigenvalues(linear_system(body, forces, true));
-  const Eigen::Index n = eigenvalues.size();
   StabilityCheck check;
+  check.energy_bound = !options.dense_stability_check && energy_bound_holds(body, forces);
+  const Eigen::VectorXcd eigenvalues = check.energy_bound ? separate_eigenvalues(body, forces)
+                                                          : system_eigenvalues(linear_system(body, forces, true));
+  const Eigen::Index n = eigenvalues.size();
   check.largest_stable_step = std::numeric_limits<double>::infinity();
   // Growth over the run below kUnstableGrowth is no instability (round-off splits the double zero
   // eigenvalue of a mode without restoring by ~1e-8 1/s).

@@ -18,6 +18,19 @@
 // |R(margin lambda dt)| <= 1 with RK4's stability polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 // Fenders that are open at the start and quadratic damping at rest do not enter that check.
 //
+// Energy bound: where M + A_inf is symmetric positive definite, the stiffness at rest (restoring,
+// springs, mooring Jacobian) symmetric positive semi-definite, the linear damping's symmetric part
+// positive semi-definite and the radiation model passive in its realisation (every state's
+// strength > 0: each term a positive-real band-pass of minimal realisation, which has a positive
+// storage function by the Kalman-Yakubovich-Popov lemma; Anderson & Vongpanitlerd 1973, ch. 5),
+// the energy 1/2 v'(M + A_inf)v + 1/2 x'Kx + the radiation storage never grows, so no eigenvalue
+// has Re(lambda) > 0 (an eigenvector of zero energy is static, lambda = 0). The dense eigenvalue
+// problem (2 x states + 12 unknowns) is then not needed for stability; the step is checked on the
+// eigenvalues of the body without radiation memory and on the radiation poles themselves, which
+// the coupling moves by about zeta B / (M + A_inf) (below 1 % of |p| for ship tables, inside the
+// stability margin). Otherwise (a non-symmetric restoring, a mooring displaced from rest, ...) the
+// whole linearised system is solved.
+//
 // Cost per step: four evaluations of the right-hand side. The radiation states are kept as real
 // arrays, term after term (radiation_state_space.hpp: one state per band-pass term and mode of
 // its group, the group's weights R applied to the term's outputs), a block-diagonal state
@@ -58,6 +71,8 @@ struct StepperOptions {
   // more than 1 % over the run) stops simulate() with a NumericalError naming it, its modes and a
   // likely reason, unless allow_unstable (then it is a warning).
   bool allow_unstable = false;
+  // Solve the whole linearised system even where the energy bound holds (header).
+  bool dense_stability_check = false;
   // Motions beyond any physical size stop the run (NumericalError at the first step past them):
   // |x_1..3| > max_translation (m; 0 = kTranslationLimitLengths body lengths, the length being
   // sqrt(C_33 / (rho g)) or (M_11 / rho)^(1/3), the larger) and |x_4..6| > max_rotation (rad).
@@ -90,6 +105,7 @@ struct UnstableMode {
 };
 
 struct StabilityCheck {
+  bool energy_bound = false;       // the energy bound held (header): no dense eigenvalue problem
   double fastest_rate = 0.0;       // 1/s: largest |lambda| of the linearised system
   double largest_stable_step = 0.0;  // s: with the margin applied
   std::vector<UnstableMode> unstable;

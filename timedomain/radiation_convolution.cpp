@@ -50,7 +50,8 @@ RadiationConvolution radiation_convolution(const RetardationFunctions& memory, d
   RadiationConvolution model;
   model.time_step = time_step;
   model.pairs = memory.pairs;
-  model.added_mass_infinite = memory.added_mass_infinite;
+  // Symmetrised (radiation_state_space.cpp says why).
+  model.added_mass_infinite = 0.5 * (memory.added_mass_infinite + memory.added_mass_infinite.transpose());
   model.memory_duration = memory.memory_duration;
 
   // The table's B on the semi-definite cone (header), in the scaled form S B S (a congruence).

@@ -13,7 +13,7 @@
 //   Inside the table the interpolant, a convex combination of semi-definite matrices, is then
 //   semi-definite; `passivity_margin` reports the check on a dense grid (the tail included).
 // - A_inf in the mass matrix: that of the retardation functions (the table's w = inf row, or
-//   Ogilvie's estimate; RetardationOptions::infinite_added_mass).
+//   Ogilvie's estimate; RetardationOptions::infinite_added_mass), symmetrised.
 // - Truncation: K is taken as zero after the memory duration T of the retardation functions (where
 //   every |K_ij| has stayed below memory_tolerance of its diagonals' peaks).
 // - Time step: the stepper's dt. K is sampled every dt/2 (RK4's stages sit at t_n, t_n + dt/2 and

@@ -329,13 +329,15 @@ RadiationStateSpace fit_radiation_state_space(const RetardationFunctions& memory
   for (const RadiationTerm& t : terms) largest = std::max(largest, scaled_norm(t));
   for (RadiationTerm& t : terms)
     if (scaled_norm(t) > kDroppedWeight * largest) model.terms.push_back(std::move(t));
-  // Modes no group covers keep the table's (or Ogilvie's) A_inf.
+  // Modes no group covers keep the table's (or Ogilvie's) A_inf, symmetrised: A_inf is symmetric
+  // (Green's theorem; Newman 1977, Marine Hydrodynamics, sec. 4.17), the table's off-group entries
+  // are its noise (~1e-8 of the diagonal), and a symmetric M + A_inf keeps the stepper's energy bound.
   for (int i = 0; i < kModes; ++i)
     for (int j = 0; j < kModes; ++j) {
       const bool fitted = std::any_of(model.groups.begin(), model.groups.end(), [&](const std::vector<int>& m) {
         return std::find(m.begin(), m.end(), i) != m.end() && std::find(m.begin(), m.end(), j) != m.end();
       });
-      if (!fitted) model.added_mass_infinite(i, j) = memory.added_mass_infinite(i, j);
+      if (!fitted) model.added_mass_infinite(i, j) = 0.5 * (memory.added_mass_infinite(i, j) + memory.added_mass_infinite(j, i));
     }
 
   // Quality against the table, at its frequencies.

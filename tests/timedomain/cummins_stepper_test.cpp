@@ -259,6 +259,27 @@ TEST(CumminsStepper, FreeFloatingCylinderStaysBoundedOverALongRun) {
   EXPECT_LT(std::abs(result.position.back()[2]), 1e-3);  // heave has decayed by radiation alone
 }
 
+TEST(CumminsStepper, TheEnergyBoundGivesTheStepOfTheDenseEigenvalueProblem) {
+  const CylinderCase c = cylinder_case();
+  StepperOptions options;
+  options.time_step = 0.01;
+  options.duration = 100.0;
+  const StabilityCheck bound = check_step(c.body, c.external, options);
+  options.dense_stability_check = true;
+  const StabilityCheck dense = check_step(c.body, c.external, options);
+  EXPECT_TRUE(bound.energy_bound);
+  EXPECT_FALSE(dense.energy_bound);
+  EXPECT_TRUE(dense.unstable.empty());  // what the bound asserts without solving
+  // The radiation poles moved by the coupling by less than 1 % (header).
+  EXPECT_NEAR(bound.largest_stable_step / dense.largest_stable_step, 1.0, 0.01);
+  EXPECT_NEAR(bound.fastest_rate / dense.fastest_rate, 1.0, 0.01);
+  // A non-symmetric stiffness (a follower force) is outside the bound: the dense problem is solved.
+  BodyModel follower = c.body;
+  follower.restoring(0, 4) += 10.0;
+  options.dense_stability_check = false;
+  EXPECT_FALSE(check_step(follower, c.external, options).energy_bound);
+}
+
 // The accuracy: the steady state equals the frequency-domain RAO of the same tables and mass.
 constexpr double kFpsoAmplitudeTolerance = 0.01;
 constexpr double kFpsoPhaseToleranceDeg = 2.0;
@@ -319,7 +340,9 @@ TEST(CumminsStepper, FpsoFreeAndMooredIsStableBoundedOverThreeHoursAndFollowsThe
     options.time_step = 0.1;
     options.duration = 3.0 * 3600.0;
     options.output_every = 5;
+    options.dense_stability_check = true;  // the whole linearised system, not the energy bound
     EXPECT_TRUE(check_step(c.body, c.external, options).unstable.empty()) << (moored ? "moored" : "free");
+    options.dense_stability_check = false;
     rao::MotionModel model;
     model.mass = c.body.mass;
     model.external_stiffness = c.external.springs;
