@@ -393,21 +393,29 @@ struct TableCase {
   std::vector<double> headings_deg;
   double amplitude_tolerance;  // relative; the issue asks for 0.01
   bool convolution = false;    // the direct convolution of K(t) instead of the state-space fit
+  bool hst_at_vcg_zero = true;  // the .hst was made with VCG = 0 (else at the centre of gravity)
+  InfiniteAddedMass infinite_added_mass = InfiniteAddedMass::Table;
+  Vector6d springs = Vector6d::Zero();  // diagonal mooring stiffness (N/m, N m/rad); zero: free
+  double g = 9.81;  // m/s^2, of the tables' non-dimensionalisation
 };
 
 class SharedTables : public ::testing::TestWithParam<TableCase> {};
 
-TEST_P(SharedTables, FreeFloatingIsPassiveStableBoundedAndFollowsTheRao) {
+TEST_P(SharedTables, FreeOrMooredIsPassiveStableBoundedAndFollowsTheRao) {
   const TableCase& tc = GetParam();
-  rao::HydroDatabase table = rao::read_wamit_tables(kData / tc.prefix, {tc.rho, 9.81, 1.0});
+  rao::HydroDatabase table = rao::read_wamit_tables(kData / tc.prefix, {tc.rho, tc.g, 1.0});
   BodyModel body;
   Eigen::Matrix3d radii = tc.radii.asDiagonal();
   body.mass = rao::rigid_body_mass_matrix(tc.mass, Eigen::Vector3d(0.0, 0.0, tc.zg), radii);
   body.restoring = table.restoring->topLeftCorner(6, 6);
-  body.restoring(3, 3) -= tc.mass * 9.81 * tc.zg;
-  body.restoring(4, 4) -= tc.mass * 9.81 * tc.zg;
+  if (tc.hst_at_vcg_zero) {
+    body.restoring(3, 3) -= tc.mass * tc.g * tc.zg;
+    body.restoring(4, 4) -= tc.mass * tc.g * tc.zg;
+  }
   table.restoring = body.restoring;
-  const RetardationFunctions memory = compute_retardation(table, {});
+  RetardationOptions memory_options;
+  memory_options.infinite_added_mass = tc.infinite_added_mass;
+  const RetardationFunctions memory = compute_retardation(table, memory_options);
   if (tc.convolution) {
     body.convolution = radiation_convolution(memory, tc.time_step);
     body.added_mass_infinite = body.convolution.added_mass_infinite;
@@ -417,18 +425,21 @@ TEST_P(SharedTables, FreeFloatingIsPassiveStableBoundedAndFollowsTheRao) {
     body.added_mass_infinite = body.radiation.added_mass_infinite;
     EXPECT_GE(body.radiation.passivity_margin, -1e-9);
   }
+  ExternalForces external;
+  external.springs = tc.springs.asDiagonal();
   StepperOptions options;
   options.time_step = tc.time_step;
   options.duration = tc.duration;
   options.output_every = 2;
-  ASSERT_TRUE(check_step(body, ExternalForces{}, options).unstable.empty());
+  ASSERT_TRUE(check_step(body, external, options).unstable.empty());
   rao::MotionModel model;
   model.mass = body.mass;
+  model.external_stiffness = external.springs;
   Eigen::MatrixXd peak = Eigen::MatrixXd::Zero(6, static_cast<Eigen::Index>(table.heading_count()));
   for (std::size_t k = 0; k < table.frequency_count(); ++k) peak = peak.cwiseMax(rao::solve_rao(table, k, model).cwiseAbs());
   // A mode the heading does not excite (sway, roll, yaw in head seas: round-off of the table) is
   // not compared: its peak is below 1e-4 of the largest, rotations taken at the waterline radius.
-  const double radius = std::sqrt(table.restoring->coeff(2, 2) / (tc.rho * 9.81));
+  const double radius = std::sqrt(table.restoring->coeff(2, 2) / (tc.rho * tc.g));
   Eigen::MatrixXd scaled = peak;
   scaled.bottomRows(3) *= radius;
   for (Eigen::Index h = 0; h < peak.cols(); ++h)
@@ -445,7 +456,7 @@ TEST_P(SharedTables, FreeFloatingIsPassiveStableBoundedAndFollowsTheRao) {
     for (std::size_t index : tc.frequencies) waves.push_back({0.01 * period, table.omega[index], beta, 0.0});
     const auto count = static_cast<Eigen::Index>(std::llround(options.duration / (0.5 * options.time_step))) + 1;
     const ForceSeries force = components_excitation(waves, excitation, 0.5 * options.time_step, count, 20.0 * period);
-    const SimulationResult result = simulate(body, ExternalForces{}, &force, options, radius);
+    const SimulationResult result = simulate(body, external, &force, options, radius);
     for (std::size_t index : tc.frequencies) {
       const double w = table.omega[index];
       const Eigen::MatrixXcd rao = rao::solve_rao(table, index, model);
@@ -473,7 +484,19 @@ INSTANTIATE_TEST_SUITE_P(
         // 1.9 % off (its RAO misses the table's by 2.9 % / 9 deg over the table, so `simulate`
         // falls back, radiation_model_choice_test.cpp); the direct convolution of K(t) is tested.
         TableCase{"semi", "wamit/09_IEA15MW_VolturnUS-S_semi_h200/IEA-15-240-RWT-UMaineSemi", 1025.0, 1025.0 * 20206.0, -5.0,
-                  Eigen::Vector3d(30.0, 30.0, 35.0), 0.1, 10800.0, {7, 11, 19}, {0.0, -30.0}, 0.01, true}),
+                  Eigen::Vector3d(30.0, 30.0, 35.0), 0.1, 10800.0, {7, 11, 19}, {0.0, -30.0}, 0.01, true},
+        // Our 246 m tanker (tests/data/tanker; mass rho V, COG 2.4 m down, its .hst for that COG),
+        // free and moored (springs: surge and sway ~ 60 s, yaw ~ 100 s), at 14.0, 10.5 and 7.9 s from
+        // 180 and 140 deg: 3 h. Its roll resonance (12.7 s, 0.24 % of critical) is so sharp that the
+        // inertia decides it: the state-space fit misses the table's RAO there by 8-22 % (roll 2.3 %
+        // off at 14 s in this test) and the convolution with the table's A(inf) row by 17-46 %, while
+        // the convolution with Ogilvie's A_inf (consistent with the table's own A(w) and B(w)) is
+        // within 1.4 % / 3.8 deg at the resonance and 1 % / 2 deg at these periods.
+        TableCase{"tanker", "tanker/tanker", 1025.0, 7.771011e7, -2.4, Eigen::Vector3d(9.6, 61.5, 61.5), 0.1, 10800.0,
+                  {10, 16, 24}, {180.0, 140.0}, 0.01, true, false, InfiniteAddedMass::Ogilvie, Vector6d::Zero(), 9.80665},
+        TableCase{"tanker_moored", "tanker/tanker", 1025.0, 7.771011e7, -2.4, Eigen::Vector3d(9.6, 61.5, 61.5), 0.1, 10800.0,
+                  {10, 16, 24}, {180.0, 140.0}, 0.01, true, false, InfiniteAddedMass::Ogilvie,
+                  (Vector6d() << 1e6, 1e6, 0.0, 0.0, 0.0, 1e9).finished(), 9.80665}),
     [](const ::testing::TestParamInfo<TableCase>& info) { return std::string(info.param.name); });
 
 }  // namespace
