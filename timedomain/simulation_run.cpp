@@ -176,8 +176,13 @@ RadiationChoice choose_radiation_model(SimulationRun& run, const SimulationFile&
   }
   choice.reason = reason.str();
   const PredictedRaoError& used = choice.used == RadiationModelKind::StateSpace ? choice.state_space : choice.convolution;
-  if (!used.accurate())
-    run.warnings.push_back("the radiation model's steady state differs from the table's RAO beyond " + tolerance + ": " + choice.reason);
+  if (!used.accurate()) {
+    std::string advice;
+    if (sim.radiation.infinite_added_mass == InfiniteAddedMass::Table)
+      advice = " (radiation.infinite_added_mass = \"ogilvie\" gives the direct convolution the A_inf that the table's own A(w) and B(w) imply: "
+               "a sharp resonance, such as a tanker's roll, depends on it)";
+    run.warnings.push_back("the radiation model's steady state differs from the table's RAO beyond " + tolerance + ": " + choice.reason + advice);
+  }
   if (choice.used == RadiationModelKind::StateSpace) {
     run.body.radiation = run.fit;
     run.body.added_mass_infinite = run.fit.added_mass_infinite;

@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
         // 0.0024 and 0.0013 measured, 15x the table's): the direct convolution, as `simulate`
         // chooses for this body (tests/timedomain/radiation_model_choice_test.cpp). B(w_n) is ~1e-3
         // of B's largest value here, the order of the kernel's truncation (63 s, the longest memory
-        // the table's 0.05 rad/s step resolves): damping within 15 % (measured 3 % heave, 14 % pitch).
+        // the table's 0.05 rad/s step resolves): damping within 15 % (measured 5 % heave, 14 % pitch).
         DecayCase{"semi_heave", "wamit/09_IEA15MW_VolturnUS-S_semi_h200/IEA-15-240-RWT-UMaineSemi", 1025.0, 1025.0 * 20206.0, -5.0, {30.0, 30.0, 35.0}, true, 2, 1.0, 30.0, 0.005, 0.15, false, true},
         DecayCase{"semi_pitch", "wamit/09_IEA15MW_VolturnUS-S_semi_h200/IEA-15-240-RWT-UMaineSemi", 1025.0, 1025.0 * 20206.0, -5.0, {30.0, 30.0, 35.0}, true, 4, 0.05, 30.0, 0.005, 0.15, false, true}),
     [](const ::testing::TestParamInfo<DecayCase>& info) { return std::string(info.param.name); });
