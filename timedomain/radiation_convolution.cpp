@@ -134,9 +134,10 @@ Eigen::Matrix<double, 6, 1> ConvolutionMemory::force(int half_steps, const Eigen
   HYDROBEM_VERIFY(half_steps >= 0 && half_steps <= 2 && step_ >= 0, "stage " << half_steps << " at step " << step_);
   const double dt = model_.time_step, c = 0.5 * half_steps;
   const Eigen::Matrix<double, 6, 1>& v_n = history_[head_];
+  const Eigen::Matrix<double, 6, 1> last = sample(half_steps, v_n);  // K(c dt) xdot_n
   Eigen::Matrix<double, 6, 1> mu = dt * sum_[half_steps];
-  if (step_ >= 1) mu += 0.5 * dt * sample(half_steps, v_n);
-  if (half_steps > 0) mu += 0.5 * c * dt * (sample(half_steps, v_n) + sample(0, stage_velocity));
+  if (step_ >= 1) mu += 0.5 * dt * last;
+  if (half_steps > 0) mu += 0.5 * c * dt * (last + sample(0, stage_velocity));
   return mu;
 }
 

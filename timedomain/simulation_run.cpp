@@ -140,7 +140,11 @@ RadiationChoice choose_radiation_model(SimulationRun& run, const SimulationFile&
   const bool need_convolution = choice.asked == RadiationModelKind::Convolution ||
                                 (choice.asked == RadiationModelKind::Automatic && !choice.state_space.accurate() && step_allows);
   if (need_convolution) {
-    convolution = radiation_convolution(run.memory, sim.stepper.time_step);
+    try {
+      convolution = radiation_convolution(run.memory, sim.stepper.time_step);
+    } catch (const InputError& error) {
+      throw InputError(sim.path.string(), 0, error.field(), error.message());
+    }
     choice.convolution_evaluated = true;
     choice.convolution = predicted_rao_error(run.memory, fit_body, [&](double w) { return convolution.transfer(w); }, convolution.added_mass_infinite);
   }

@@ -76,6 +76,20 @@ TEST(RadiationModelChoice, AConvolutionBuiltForAnotherStepIsRefused) {
   }
 }
 
+TEST(RadiationModelChoice, AConvolutionStepThatAliasesTheTableIsRefusedNamingTheFile) {
+  SimulationFile sim = read_simulation_file(kFiles / "semi_fallback.toml");
+  sim.radiation_model = RadiationModelKind::Convolution;
+  sim.stepper.time_step = 0.7;  // the table ends at 5 rad/s: pi / 5 = 0.628 s
+  try {
+    run_simulation(sim);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.file(), sim.path.string());
+    EXPECT_EQ(error.field(), "simulation.time_step");
+    EXPECT_NE(error.message().find("pi / w_N = 0.628"), std::string::npos) << error.what();
+  }
+}
+
 TEST(RadiationModelChoice, AnUnknownModelIsRefusedNamingTheKey) {
   try {
     radiation_model_kind_from_string("prony");
