@@ -1,6 +1,7 @@
 // `hydrobem simulate SIM.toml [--quiet] [--json]`: the time-domain stepper (timedomain/).
 // Reads the simulation file (timedomain/simulation_file.hpp), runs it, writes the CSV time series
 // and the SVG plots named in [output], and prints a summary: radiation memory, fit quality, the
+// radiation model used (state space or direct convolution) and why,
 // Kramers-Kronig check, the step-size check, the mean drift force and the largest motions.
 // Warnings go to stderr.
 //
@@ -41,10 +42,12 @@ void run_simulate(const SimulateArguments& args) {
   const bool drift = run.drift.values.cols() > 0;
   const timedomain::Vector6d mean_drift = timedomain::mean_drift_force(run);
   const timedomain::Vector6d largest = timedomain::largest_motion(run.result);
-  const auto& radiation = run.body.radiation;
+  const auto& radiation = run.fit;
   std::cout << "simulated " << sim.stepper.duration << " s in " << run.result.steps << " steps of " << sim.stepper.time_step
             << " s (stable up to " << run.result.stability.largest_stable_step << " s) in " << seconds << " s\n"
-            << "radiation memory " << run.memory.memory_duration << " s: " << radiation.brief_report() << "\n"
+            << "radiation memory " << run.memory.memory_duration << " s"
+            << (run.fit.empty() ? std::string() : ", state-space fit: " + radiation.brief_report()) << "\n"
+            << "radiation model: " << run.radiation.reason << "\n"
             << "Kramers-Kronig error per mode:";
   for (int i = 0; i < 6; ++i) std::cout << ' ' << run.memory.kramers_kronig_error[i];
   if (drift) {

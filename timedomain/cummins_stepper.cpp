@@ -6,6 +6,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -82,9 +83,10 @@ class Dynamics {
         external_(external),
         excitation_(excitation) {}
 
-  // dz/dt = p z + u . xdot and mu += lambda u Re(c z), in real arithmetic, per state.
-  void derivative(double t, const State& y, State& d) const {
-    Vector6d memory = Vector6d::Zero();
+  // dz/dt = p z + u . xdot and mu += lambda u Re(c z), in real arithmetic, per state; `convolved`
+  // (the direct convolution's force at this stage) is added to mu when given.
+  void derivative(double t, const State& y, State& d, const Vector6d* convolved = nullptr) const {
+    Vector6d memory = convolved ? *convolved : Vector6d::Zero();
     const double *p = y.p.data(), *q = y.q.data();
     double *dp = d.p.data(), *dq = d.q.data();
     for (const auto& term : radiation_.terms) {
@@ -231,6 +233,35 @@ std::string likely_reason(const BodyModel& body, const LinearisedForces& forces,
   return reason.str();
 }
 
+// The energy bound (header): M + A_inf symmetric positive definite, the stiffness (restoring,
+// springs, mooring Jacobian) symmetric positive semi-definite, the symmetric part of the linear
+// damping positive semi-definite, and every radiation state's strength > 0.
+bool energy_bound_holds(const BodyModel& body, const LinearisedForces& forces) {
+  constexpr double kSymmetry = 1e-12;  // |K - K'| against |K|, the round-off of a symmetric matrix
+  const Matrix6d inertia = body.mass + body.added_mass_infinite;
+  const Matrix6d stiffness = body.restoring + forces.stiffness;
+  const auto symmetric = [](const Matrix6d& a) { return (a - a.transpose()).cwiseAbs().maxCoeff() <= kSymmetry * a.cwiseAbs().maxCoeff(); };
+  const auto smallest = [](const Matrix6d& a) { return Eigen::SelfAdjointEigenSolver<Matrix6d>(0.5 * (a + a.transpose()), Eigen::EigenvaluesOnly).eigenvalues()[0]; };
+  if (!symmetric(inertia) || !symmetric(stiffness) || !(smallest(inertia) > 0.0)) return false;
+  // Semi-definite to round-off: a zero eigenvalue (a mode without restoring) computes as ~ -1e-16 |K|.
+  if (smallest(stiffness) < -kSymmetry * stiffness.cwiseAbs().maxCoeff()) return false;
+  if (smallest(forces.damping) < -kSymmetry * forces.damping.cwiseAbs().maxCoeff()) return false;
+  const RadiationLayout layout(body.radiation);
+  return std::all_of(layout.strengths.begin(), layout.strengths.end(), [](double lambda) { return lambda > 0.0; });
+}
+
+// The eigenvalues used where the energy bound holds: those of the body without radiation memory
+// and the radiation states' own poles p, conj(p) (header: coupling moves them by ~ zeta B / (M + A)).
+Eigen::VectorXcd separate_eigenvalues(const BodyModel& body, const LinearisedForces& forces) {
+  const RadiationLayout layout(body.radiation);
+  const Eigen::VectorXcd bare = system_eigenvalues(linear_system(body, forces, false));
+  Eigen::VectorXcd all(bare.size() + 2 * static_cast<Eigen::Index>(layout.terms.size()));
+  all.head(bare.size()) = bare;
+  Eigen::Index k = bare.size();
+  for (const auto& term : layout.terms) all[k++] = {term.a, term.b}, all[k++] = {term.a, -term.b};
+  return all;
+}
+
 }  // namespace
 
 std::string UnstableMode::describe() const {
@@ -276,9 +307,11 @@ double linear_energy(const BodyModel& body, const ExternalForces& external, cons
 StabilityCheck check_step(const BodyModel& body, const ExternalForces& external, const StepperOptions& options) {
   options.validate();
   const LinearisedForces forces = linearise(external, options.initial_position, options.initial_velocity);
-  const Eigen::VectorXcd eigenvalues = system_eigenvalues(linear_system(body, forces, true));
-  const Eigen::Index n = eigenvalues.size();
   StabilityCheck check;
+  check.energy_bound = !options.dense_stability_check && energy_bound_holds(body, forces);
+  const Eigen::VectorXcd eigenvalues = check.energy_bound ? separate_eigenvalues(body, forces)
+                                                          : system_eigenvalues(linear_system(body, forces, true));
+  const Eigen::Index n = eigenvalues.size();
   check.largest_stable_step = std::numeric_limits<double>::infinity();
   // Growth over the run below kUnstableGrowth is no instability (round-off splits the double zero
   // eigenvalue of a mode without restoring by ~1e-8 1/s).
@@ -367,6 +400,28 @@ SimulationResult simulate(const BodyModel& body, const ExternalForces& external,
   }
 
   const Dynamics dynamics(body, external, excitation);
+  std::optional<ConvolutionMemory> convolution;
+  if (!body.convolution.empty()) {
+    HYDROBEM_VERIFY(body.radiation.empty(), "a body with both a state-space radiation model and a direct convolution");
+    if (std::abs(body.convolution.time_step - dt) > 1e-12 * dt) {
+      std::ostringstream m;
+      m << "value " << dt << " s: the radiation convolution was built for time_step " << body.convolution.time_step << " s";
+      throw InputError("", 0, "simulation.time_step", m.str());
+    }
+    convolution.emplace(body.convolution);
+    if (body.convolution.passivity_margin < -kConvolutionPassivityTolerance) {
+      std::ostringstream w;
+      w << "the direct convolution's B(w) is not positive semi-definite everywhere (smallest eigenvalue of the scaled B_conv "
+        << body.convolution.passivity_margin << " between the first table frequency and pi / dt): it can feed energy into the body there";
+      result.warnings.push_back(w.str());
+    }
+  }
+  Vector6d convolved = Vector6d::Zero();
+  const auto memory_force = [&](int half_steps, const State& stage) -> const Vector6d* {
+    if (!convolution) return nullptr;
+    convolved = convolution->force(half_steps, stage.v);
+    return &convolved;
+  };
   const auto terms = static_cast<Eigen::Index>(body.radiation.size());
   State y, k1, k2, k3, k4, stage;
   y.x = options.initial_position;
@@ -390,14 +445,15 @@ SimulationResult simulate(const BodyModel& body, const ExternalForces& external,
   record(0.0);
   for (std::size_t step = 1; step <= steps; ++step) {
     const double t = static_cast<double>(step - 1) * dt;
-    // Classical RK4 (Kutta 1901).
-    dynamics.derivative(t, y, k1);
+    // Classical RK4 (Kutta 1901); the direct convolution's sums are formed once per step.
+    if (convolution) convolution->begin_step(y.v);
+    dynamics.derivative(t, y, k1, memory_force(0, y));
     advance(y, 0.5 * dt, k1, stage);
-    dynamics.derivative(t + 0.5 * dt, stage, k2);
+    dynamics.derivative(t + 0.5 * dt, stage, k2, memory_force(1, stage));
     advance(y, 0.5 * dt, k2, stage);
-    dynamics.derivative(t + 0.5 * dt, stage, k3);
+    dynamics.derivative(t + 0.5 * dt, stage, k3, memory_force(1, stage));
     advance(y, dt, k3, stage);
-    dynamics.derivative(t + dt, stage, k4);
+    dynamics.derivative(t + dt, stage, k4, memory_force(2, stage));
     y.x += dt / 6.0 * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x);
     y.v += dt / 6.0 * (k1.v + 2.0 * k2.v + 2.0 * k3.v + k4.v);
     y.p += dt / 6.0 * (k1.p + 2.0 * k2.p + 2.0 * k3.p + k4.p);

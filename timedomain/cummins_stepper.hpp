@@ -5,7 +5,10 @@
 //   (M + A_inf) xddot + int_0^t K(t - tau) xdot(tau) dtau + C x = F_exc(t) + F_ext(x, xdot)
 //
 // A_inf sits in the mass matrix; the convolution is the fitted state-space model
-// (timedomain/radiation_state_space.hpp), whose states are integrated together with x and xdot.
+// (timedomain/radiation_state_space.hpp), whose states are integrated together with x and xdot,
+// or the direct convolution sum of the table's K(t) (timedomain/radiation_convolution.hpp) over
+// the past velocities. The stability check below covers the state-space model; with the direct
+// convolution it covers the body without radiation memory (the kernel's passivity is reported).
 // Units SI; x = (surge, sway, heave in m; roll, pitch, yaw in rad) of the body origin.
 //
 // Integrator: classical fixed-step Runge-Kutta of order 4 on the whole state (x, xdot, z). Before
@@ -14,6 +17,19 @@
 // stops it (StepperOptions::allow_unstable), and every other eigenvalue lambda must satisfy
 // |R(margin lambda dt)| <= 1 with RK4's stability polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 // Fenders that are open at the start and quadratic damping at rest do not enter that check.
+//
+// Energy bound: where M + A_inf is symmetric positive definite, the stiffness at rest (restoring,
+// springs, mooring Jacobian) symmetric positive semi-definite, the linear damping's symmetric part
+// positive semi-definite and the radiation model passive in its realisation (every state's
+// strength > 0: each term a positive-real band-pass of minimal realisation, which has a positive
+// storage function by the Kalman-Yakubovich-Popov lemma; Anderson & Vongpanitlerd 1973, ch. 5),
+// the energy 1/2 v'(M + A_inf)v + 1/2 x'Kx + the radiation storage never grows, so no eigenvalue
+// has Re(lambda) > 0 (an eigenvector of zero energy is static, lambda = 0). The dense eigenvalue
+// problem (2 x states + 12 unknowns) is then not needed for stability; the step is checked on the
+// eigenvalues of the body without radiation memory and on the radiation poles themselves, which
+// the coupling moves by about zeta B / (M + A_inf) (below 1 % of |p| for ship tables, inside the
+// stability margin). Otherwise (a non-symmetric restoring, a mooring displaced from rest, ...) the
+// whole linearised system is solved.
 //
 // Cost per step: four evaluations of the right-hand side. The radiation states are kept as real
 // arrays, term after term (radiation_state_space.hpp: one state per band-pass term and mode of
@@ -28,6 +44,7 @@
 
 #include "timedomain/external_forces.hpp"
 #include "timedomain/force_series.hpp"
+#include "timedomain/radiation_convolution.hpp"
 #include "timedomain/radiation_state_space.hpp"
 
 namespace hydrobem::timedomain {
@@ -37,6 +54,9 @@ struct BodyModel {
   Matrix6d added_mass_infinite = Matrix6d::Zero();  // A_inf
   Matrix6d restoring = Matrix6d::Zero();            // C: hydrostatic (+ gravitational) restoring
   RadiationStateSpace radiation;                    // empty = no radiation memory
+  // The direct convolution of the table's K(t) (radiation_convolution.hpp), used instead of
+  // `radiation` when not empty (then `radiation` must be empty); built for the run's time step.
+  RadiationConvolution convolution;
 };
 
 struct StepperOptions {
@@ -51,6 +71,8 @@ struct StepperOptions {
   // more than 1 % over the run) stops simulate() with a NumericalError naming it, its modes and a
   // likely reason, unless allow_unstable (then it is a warning).
   bool allow_unstable = false;
+  // Solve the whole linearised system even where the energy bound holds (header).
+  bool dense_stability_check = false;
   // Motions beyond any physical size stop the run (NumericalError at the first step past them):
   // |x_1..3| > max_translation (m; 0 = kTranslationLimitLengths body lengths, the length being
   // sqrt(C_33 / (rho g)) or (M_11 / rho)^(1/3), the larger) and |x_4..6| > max_rotation (rad).
@@ -61,6 +83,10 @@ struct StepperOptions {
 
 inline constexpr double kUnstableGrowth = 0.01;
 inline constexpr double kTranslationLimitLengths = 100.0;
+// The direct convolution is reported as not passive below this (smallest eigenvalue of its scaled
+// B_conv(w); the discrete transform of a semi-definite B is semi-definite only to the trapezoid's
+// and the truncation's error).
+inline constexpr double kConvolutionPassivityTolerance = 0.02;
 
 // The external forces linearised at a state (central differences): F ~ F0 - K dx - D dv.
 struct LinearisedForces {
@@ -79,6 +105,7 @@ struct UnstableMode {
 };
 
 struct StabilityCheck {
+  bool energy_bound = false;       // the energy bound held (header): no dense eigenvalue problem
   double fastest_rate = 0.0;       // 1/s: largest |lambda| of the linearised system
   double largest_stable_step = 0.0;  // s: with the margin applied
   std::vector<UnstableMode> unstable;

@@ -36,7 +36,11 @@ nlohmann::json simulation_summary(const std::filesystem::path& file, const Simul
                                   const SimulationRun& run,
                                   const std::vector<std::filesystem::path>& plots,
                                   double wall_time_s) {
-  const auto& radiation = run.body.radiation;
+  const auto& radiation = run.fit;
+  const bool convolved = run.radiation.used == RadiationModelKind::Convolution;
+  const auto error_json = [](const PredictedRaoError& e) {
+    return nlohmann::json{{"amplitude", e.amplitude}, {"phase_deg", e.phase_deg}, {"text", e.describe()}};
+  };
   std::vector<std::string> plot_names;
   for (const auto& path : plots) plot_names.push_back(path.string());
   return {{"file", file.string()},
@@ -45,8 +49,13 @@ nlohmann::json simulation_summary(const std::filesystem::path& file, const Simul
           {"time_step_s", sim.stepper.time_step},
           {"largest_stable_step_s", run.result.stability.largest_stable_step},
           {"memory_duration_s", run.memory.memory_duration},
+          {"radiation_model", to_string(run.radiation.used)},
+          {"radiation_model_reason", run.radiation.reason},
+          {"state_space_rao_error", run.fit.empty() ? nlohmann::json() : error_json(run.radiation.state_space)},
+          {"convolution_rao_error", run.radiation.convolution_evaluated ? error_json(run.radiation.convolution) : nlohmann::json()},
+          {"convolution_lags", convolved ? run.body.convolution.lags : 0},
+          {"convolution_passivity_margin", convolved ? nlohmann::json(run.body.convolution.passivity_margin) : nlohmann::json()},
           {"radiation_states", radiation.size()},
-          {"radiation_model", "passive state space (band-pass terms, semi-definite weights)"},
           {"fit_damping_error", radiation.worst_damping_error},
           {"fit_added_mass_error", radiation.worst_added_mass_error},
           {"passivity_margin", radiation.passivity_margin},
