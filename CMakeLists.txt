@@ -13,10 +13,27 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HYDROBEM_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
 option(HYDROBEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HYDROBEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Sanitizers for everything built (gcc or clang), e.g. -DHYDROBEM_SANITIZE=address,undefined
+# (scripts/sanitize.sh). UB is fatal (-fno-sanitize-recover), so a test that triggers it fails.
+set(HYDROBEM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+# libFuzzer harnesses of every reader (tests/fuzz/, scripts/fuzz.sh); clang only. The libraries
+# get libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link), the harnesses its main.
+option(HYDROBEM_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(HYDROBEM_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(HYDROBEM_SANITIZE)
+  add_compile_options(-fsanitize=${HYDROBEM_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${HYDROBEM_SANITIZE})
+endif()
+if(HYDROBEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HYDROBEM_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -43,6 +60,9 @@ add_subdirectory(apps)
 if(HYDROBEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HYDROBEM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(HYDROBEM_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

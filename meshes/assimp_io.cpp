@@ -7,12 +7,14 @@
 #include <assimp/Importer.hpp>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <system_error>
 
 #include "core/error.hpp"
 #include "meshes/mesh_operations.hpp"
+#include "meshes/ply_header.hpp"
 
 namespace hydrobem::meshes {
 namespace {
@@ -107,6 +109,7 @@ Mesh read_with_assimp(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(path, 0, "", "cannot open file (missing or unreadable)");
   }
+  if (looks_like_ply(path)) check_ply_header(path);  // assimp's PLY reader hangs on some headers
   Assimp::Importer importer;
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
@@ -121,10 +124,15 @@ Mesh read_with_assimp(const std::string& path) {
     const int base = static_cast<int>(mesh.vertices.size());
     for (unsigned i = 0; i < in->mNumVertices; ++i) {
       const aiVector3D& x = in->mVertices[i];
+      if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+        throw InputError(path, 0, "vertex " + std::to_string(mesh.vertices.size() + 1), "NaN or infinite coordinate");
       mesh.vertices.emplace_back(x.x, x.y, x.z);
     }
     for (unsigned f = 0; f < in->mNumFaces; ++f) {
       const aiFace& face = in->mFaces[f];
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= in->mNumVertices)
+          throw InputError(path, 0, "face " + std::to_string(f + 1), "vertex index beyond the vertex list");
       const auto v = [&](unsigned k) { return base + static_cast<int>(face.mIndices[k]); };
       if (face.mNumIndices == 3) {
         mesh.panels.push_back({{v(0), v(1), v(2), v(2)}, PanelKind::Body});

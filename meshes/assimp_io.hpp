@@ -23,7 +23,9 @@
 namespace hydrobem::meshes {
 
 // Throws InputError(path, 0, ...) when the file is missing, assimp cannot read it (with
-// assimp's message), or it holds no faces.
+// assimp's message), it holds no faces, a vertex is NaN or infinite or a face names a vertex
+// that does not exist. A PLY file's header is checked first (meshes/ply_header.hpp: assimp hangs
+// on some broken ones), with the line of the fault.
 Mesh read_with_assimp(const std::string& path);
 
 enum class ExportFormat { StlAscii, StlBinary, Obj, PlyAscii, PlyBinary };

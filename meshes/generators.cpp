@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "core/error.hpp"
@@ -187,7 +188,10 @@ Mesh generate_barge(const BargeOptions& options) {
                               std::max(aspect_error(l / nx, t / nz), aspect_error(0.5 * b / ny, t / nz))};
       },
       "panels");
-  const auto [nx, ny, nz] = layout(nz_chosen);
+  // Plain variables, not a structured binding: the lambdas below capture them, which clang
+  // before 16 refuses for bindings (the fuzzing and sanitizer build uses clang 14).
+  const auto counts = layout(nz_chosen);
+  const std::size_t nx = std::get<0>(counts), ny = std::get<1>(counts), nz = std::get<2>(counts);
 
   MeshBuilder builder(kMergeRelative * std::max({l, b, t}));
   auto point = [&](std::size_t i, std::size_t j, std::size_t k) {  // grid indices in x, y, z

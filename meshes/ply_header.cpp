@@ -1,0 +1,64 @@
+#include "meshes/ply_header.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string_view>
+
+#include "core/error.hpp"
+#include "core/text_reader.hpp"
+
+namespace hydrobem::meshes {
+
+bool looks_like_ply(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  std::getline(in, first);
+  if (!first.empty() && first.back() == '\r') first.pop_back();
+  return first == "ply";
+}
+
+void check_ply_header(const std::string& path) {
+  TextReader reader(path);
+  std::string line;
+  if (!reader.next_line(line) || line != "ply") reader.fail("magic", "the first line must be \"ply\"");
+  const auto file_size = static_cast<std::uintmax_t>(std::filesystem::file_size(path));
+  bool ascii = false, format_seen = false;
+  std::uintmax_t elements = 0;  // the sum of the element counts
+  while (reader.next_line(line)) {
+    const auto fields = split_fields(line);
+    if (fields.empty()) continue;
+    if (fields[0] == "end_header") {
+      if (!format_seen) reader.fail("format", "no format line before end_header");
+      // What follows the header must be able to hold every element.
+      if (ascii) {  // every element has at least one value
+        std::uintmax_t values = 0;
+        while (values < elements && reader.next_line(line)) values += split_fields(line).size();
+        if (values < elements)
+          reader.fail("element", "the header declares " + std::to_string(elements) + " elements but only " +
+                                     std::to_string(values) + " values follow it");
+      } else if (file_size < elements) {
+        reader.fail("element", "the header declares " + std::to_string(elements) +
+                                   " elements but the whole file has " + std::to_string(file_size) + " bytes");
+      }
+      return;
+    }
+    if (fields[0] == "format") {
+      if (fields.size() < 2 || (fields[1] != "ascii" && fields[1] != "binary_little_endian" &&
+                                fields[1] != "binary_big_endian"))
+        reader.fail("format", "must be ascii, binary_little_endian or binary_big_endian");
+      ascii = fields[1] == "ascii";
+      format_seen = true;
+    } else if (fields[0] == "element") {
+      if (fields.size() < 3) reader.fail("element", "needs a name and a count");
+      const long count = reader.to_long(fields[2], "element count");
+      if (count < 0) reader.fail("element count", "must not be negative");
+      elements += static_cast<std::uintmax_t>(count);
+      if (elements > file_size)
+        reader.fail("element count", "more elements than the file has bytes (" + std::to_string(file_size) + ")");
+    }
+  }
+  reader.fail("end_header", "the header has no end_header line");
+}
+
+}  // namespace hydrobem::meshes

@@ -1,0 +1,27 @@
+#pragma once
+// A PLY file's header checked before assimp reads the file (meshes/assimp_io.cpp). assimp 5.2's
+// PLY reader never returns on a header without its end_header line: fuzzing found a file it
+// reads forever (docs/trust.md). The header (Turk, "The PLY polygon file format", 1994) is text
+// lines up to "end_header":
+//
+//   ply
+//   format ascii 1.0 | binary_little_endian 1.0 | binary_big_endian 1.0
+//   comment ... / obj_info ...
+//   element NAME COUNT, each followed by its property lines
+//   end_header
+//
+// Refused with an InputError naming the file, the line and the field: a first line other than
+// "ply", a missing or unknown format, an element line without a whole-number count, counts the rest
+// of the file cannot hold (ascii: at least one value per element; binary: at least one byte),
+// and a header with no end_header line.
+#include <string>
+
+namespace hydrobem::meshes {
+
+// True when the file's first line is "ply" (how assimp recognises PLY, whatever the extension).
+bool looks_like_ply(const std::string& path);
+
+// Throws InputError as above; returns when the header is whole and consistent.
+void check_ply_header(const std::string& path);
+
+}  // namespace hydrobem::meshes

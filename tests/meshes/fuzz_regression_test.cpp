@@ -1,0 +1,39 @@
+// Inputs found by the libFuzzer harnesses (tests/fuzz/, docs/trust.md), minimized, in
+// tests/data/fuzz-regressions/: each must now be refused with an InputError naming the file,
+// the line and the field, in well under the time a hang would take.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "meshes/mesh_io.hpp"
+#include "tests/core/input_error_of.hpp"
+
+namespace hydrobem::meshes {
+namespace {
+
+using hydrobem::test::input_error_of;
+
+const std::filesystem::path kRegressions = std::filesystem::path(HYDROBEM_TEST_DATA) / "fuzz-regressions";
+
+// fuzz_ply: assimp 5.2 read this forever (a header without end_header).
+TEST(FuzzRegression, PlyHeaderWithoutEndHeaderIsRefusedNotReadForever) {
+  const std::string path = (kRegressions / "ply_without_end_header.ply").string();
+  const InputError e = input_error_of([&] { read_mesh(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.field(), "end_header");
+  EXPECT_EQ(e.line(), 5);  // the last line read looking for it
+}
+
+// fuzz_stl: a carriage return inside a number of an ASCII STL. assimp throws (and leaks its
+// partial scene: tests/fuzz/lsan.supp); hydrobem must pass the refusal on, naming the file.
+TEST(FuzzRegression, StlWithABrokenNumberIsRefusedNamingTheFile) {
+  const std::string path = (kRegressions / "stl_carriage_return_in_number.stl").string();
+  const InputError e = input_error_of([&] { read_mesh(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_NE(e.message().find("real number"), std::string::npos) << e.message();
+}
+
+}  // namespace
+}  // namespace hydrobem::meshes
