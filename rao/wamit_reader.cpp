@@ -49,12 +49,18 @@ void for_each_row(TextReader& reader, RowHandler&& handle) {
   }
 }
 
+// The .1 sets the mode count N (its largest I or J) and every table is N x N per period, so an
+// index is capped before it sizes them: 8 GB for a misread I = 33333 (found by fuzz_wamit_1).
+// kMaxModes is hydrobem's limit, not WAMIT's: 100 bodies of 6 modes, or generalised modes.
+constexpr std::size_t kMaxModes = 600;
+
 std::size_t to_mode(const TextReader& reader, std::string_view token, std::string_view field,
                     std::size_t modes) {
   const long value = reader.to_long(token, field);
-  if (value < 1 || (modes > 0 && static_cast<std::size_t>(value) > modes)) {
-    reader.fail(field, "mode index " + std::to_string(value) + " is outside 1.." +
-                           (modes > 0 ? std::to_string(modes) : std::string("N")));
+  const std::size_t limit = modes > 0 ? modes : kMaxModes;
+  if (value < 1 || static_cast<std::size_t>(value) > limit) {
+    reader.fail(field, "mode index " + std::to_string(value) + " is outside 1.." + std::to_string(limit) +
+                           (modes > 0 ? std::string(" (the modes of the .1)") : std::string(" (hydrobem's limit)")));
   }
   return static_cast<std::size_t>(value - 1);
 }

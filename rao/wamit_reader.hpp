@@ -22,7 +22,8 @@
 // .1). Mean drift: only the unidirectional rows (BETA1 = BETA2) are kept, as the real part (the
 // mean force), in db.mean_drift_far_field (.8) and db.mean_drift_near_field (.9, else .7);
 // bidirectional rows and WAMIT v7's I = -4..-6 rows (its second set of drift moments) are
-// ignored; modes a file leaves out (.8 has only 1, 2 and 6) read as 0. Any malformed line is an
+// ignored; modes a file leaves out (.8 has only 1, 2 and 6) read as 0. The .1's largest mode index
+// sets the mode count and may be at most 600 (hydrobem's limit). Any malformed line is an
 // InputError naming file, line and column.
 #include <filesystem>
 
