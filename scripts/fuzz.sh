@@ -25,6 +25,7 @@ all=(gdf stl obj ply pnl nemoh wamit_1 wamit_2 wamit_3 wamit_4 wamit_hst wamit_m
 harnesses=("$@")
 [[ ${#harnesses[@]} -gt 0 ]] || harnesses=("${all[@]}")
 
+bash scripts/setup.sh fuzz
 bash scripts/sanitize.sh --configure-only
 nice -n 19 cmake --build build-fuzz -j "$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 
@@ -79,17 +80,19 @@ for name in "${harnesses[@]}"; do
     fi
   done
   echo "fuzz_$name: ${seconds} s" >&2
+  started=$SECONDS
   # -jobs=1 -workers=1: one process; its log is fuzz-0.log in the working directory.
   (cd "$dir" && LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp nice -n 19 "$root/build-fuzz/tests/fuzz/fuzz_$name" -jobs=1 -workers=1 \
      -max_total_time="$seconds" -max_len=32768 -timeout=60 -rss_limit_mb=4096 \
      -print_final_stats=1 -artifact_prefix=findings/ corpus > /dev/null 2>&1 || true)
+  ran=$((SECONDS - started))  # less than asked when a finding stopped it
   mv "$dir/fuzz-0.log" "$dir/fuzz.log"
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/fuzz.log" | grep -o '[0-9]*$' || echo '?')
   last=$(grep -E '^#[0-9]+' "$dir/fuzz.log" | tail -1)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
   findings=$(find "$dir/findings" -type f | wc -l)
-  line="$name seconds=$seconds executions=$execs cov=$cov ft=$ft corpus=$(ls "$dir/corpus" | wc -l) findings=$findings"
+  line="$(date -u +%FT%TZ) $name seconds=$ran executions=$execs cov=$cov ft=$ft corpus=$(ls "$dir/corpus" | wc -l) findings=$findings"
   echo "$line" | tee -a "$out/summary.txt"
   [[ $findings -eq 0 ]] || status=1
 done

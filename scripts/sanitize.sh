@@ -13,6 +13,7 @@ cd "$(dirname "$0")/.."
 configure_only=0
 if [[ ${1:-} == --configure-only ]]; then configure_only=1; shift; fi
 regex=${1:-}
+bash scripts/setup.sh
 
 if command -v clang++-14 > /dev/null; then
   dir=build-fuzz

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs hydrobem's build dependencies (Debian 12 packages only) when missing.
 # Usage: scripts/setup.sh        (as root, or with sudo available)
+#        scripts/setup.sh fuzz   also clang-14 with libFuzzer and its OpenMP (scripts/fuzz.sh)
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -10,6 +11,7 @@ packages=(
   libfftw3-dev nlohmann-json3-dev libnetcdf-dev
   python3-xarray python3-netcdf4   # tests only: our NetCDF files as xarray users see them
 )
+[[ ${1:-} != fuzz ]] || packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
