@@ -111,8 +111,10 @@ Mesh read_with_assimp(const std::string& path) {
   }
   if (looks_like_ply(path)) check_ply_header(path);  // assimp's PLY reader hangs on some headers
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
+  // aiProcess_ValidateDataStructure runs first (before the other steps): without it a face
+  // index beyond the vertex list crashed assimp's JoinIdenticalVertices (fuzz_ply).
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_ValidateDataStructure | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (scene == nullptr) {
     throw InputError(path, 0, "", std::string("cannot read mesh: ") + importer.GetErrorString());
   }

@@ -3,7 +3,8 @@
 // ascii and binary, OBJ, PLY, OFF, 3DS, COLLADA, glTF, ...), and STL, OBJ and PLY written with
 // its exporter.
 //
-// Reading: all meshes of the file with their node transforms applied
+// Reading: the scene validated by assimp (aiProcess_ValidateDataStructure: face indices within
+// the vertex list, ...), all meshes of the file with their node transforms applied
 // (aiProcess_PreTransformVertices), identical vertices joined (aiProcess_JoinIdenticalVertices)
 // and then vertices within 1e-6 of the bounding-box diagonal merged. Faces are NOT triangulated:
 // quadrilaterals stay quadrilaterals (OBJ and PLY keep them; STL has only triangles), polygons

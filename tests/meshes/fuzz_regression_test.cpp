@@ -35,5 +35,13 @@ TEST(FuzzRegression, StlWithABrokenNumberIsRefusedNamingTheFile) {
   EXPECT_NE(e.message().find("real number"), std::string::npos) << e.message();
 }
 
+// fuzz_ply: a face index that overflows int crashed assimp's post-processing (SEGV).
+TEST(FuzzRegression, PlyFaceIndexBeyondTheVerticesIsRefusedNotACrash) {
+  const std::string path = (kRegressions / "ply_face_index_overflow.ply").string();
+  const InputError e = input_error_of([&] { read_mesh(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_NE(e.message().find("cannot read mesh"), std::string::npos) << e.message();
+}
+
 }  // namespace
 }  // namespace hydrobem::meshes
