@@ -40,7 +40,7 @@ TEST(FuzzRegression, PlyFaceIndexBeyondTheVerticesIsRefusedNotACrash) {
   const std::string path = (kRegressions / "ply_face_index_overflow.ply").string();
   const InputError e = input_error_of([&] { read_mesh(path); });
   EXPECT_EQ(e.file(), path);
-  EXPECT_NE(e.message().find("cannot read mesh"), std::string::npos) << e.message();
+  EXPECT_NE(e.message().find("out of range"), std::string::npos) << e.message();
 }
 
 }  // namespace
