@@ -1,5 +1,6 @@
 #include "meshes/ply_header.hpp"
 
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -11,11 +12,13 @@
 namespace hydrobem::meshes {
 
 bool looks_like_ply(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".ply") return true;
   std::ifstream in(path, std::ios::binary);
-  std::string first;
-  std::getline(in, first);
-  if (!first.empty() && first.back() == '\r') first.pop_back();
-  return first == "ply";
+  char start[3] = {};
+  in.read(start, 3);
+  return in.gcount() == 3 && std::string_view(start, 3) == "ply";
 }
 
 void check_ply_header(const std::string& path) {

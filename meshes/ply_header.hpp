@@ -18,7 +18,8 @@
 
 namespace hydrobem::meshes {
 
-// True when the file's first line is "ply" (how assimp recognises PLY, whatever the extension).
+// True for a .ply file, and for any file starting with "ply" (assimp takes those for PLY whatever
+// the extension: fuzz_ply crashed it with a first line "plyply").
 bool looks_like_ply(const std::string& path);
 
 // Throws InputError as above; returns when the header is whole and consistent.

@@ -43,5 +43,15 @@ TEST(FuzzRegression, PlyFaceIndexBeyondTheVerticesIsRefusedNotACrash) {
   EXPECT_NE(e.message().find("out of range"), std::string::npos) << e.message();
 }
 
+// fuzz_ply: a first line "plyply" skipped the header check (it wanted "ply") but not assimp's
+// PLY importer, which crashed (SEGV) on the broken header after it.
+TEST(FuzzRegression, PlyWithABrokenMagicLineIsRefusedNotACrash) {
+  const std::string path = (kRegressions / "ply_broken_magic.ply").string();
+  const InputError e = input_error_of([&] { read_mesh(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.field(), "magic");
+}
+
 }  // namespace
 }  // namespace hydrobem::meshes
