@@ -82,10 +82,14 @@ for name in "${harnesses[@]}"; do
   echo "fuzz_$name: ${seconds} s" >&2
   started=$SECONDS
   # -jobs=1 -workers=1: one process; its log is fuzz-0.log in the working directory.
-  (cd "$dir" && LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp nice -n 19 "$root/build-fuzz/tests/fuzz/fuzz_$name" -jobs=1 -workers=1 \
+  # The harnesses' scratch folders go to $dir/tmp, removed after the run (libFuzzer ends with
+  # _Exit, so their own clean-up at exit does not run).
+  mkdir -p "$dir/tmp"
+  (cd "$dir" && TMPDIR=$root/$dir/tmp LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp nice -n 19 "$root/build-fuzz/tests/fuzz/fuzz_$name" -jobs=1 -workers=1 \
      -max_total_time="$seconds" -max_len=32768 -timeout=60 -rss_limit_mb=4096 \
      -print_final_stats=1 -artifact_prefix=findings/ corpus > /dev/null 2>&1 || true)
   ran=$((SECONDS - started))  # less than asked when a finding stopped it
+  rm -rf "$dir/tmp"
   mv "$dir/fuzz-0.log" "$dir/fuzz.log"
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/fuzz.log" | grep -o '[0-9]*$' || echo '?')
   last=$(grep -E '^#[0-9]+' "$dir/fuzz.log" | tail -1)

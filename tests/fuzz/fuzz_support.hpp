@@ -15,7 +15,8 @@
 
 namespace hydrobem::fuzz {
 
-// <TMPDIR>/hydrobem-fuzz-<pid>/, created on first use, removed at exit.
+// <TMPDIR>/hydrobem-fuzz-<pid>/, created on first use, removed at a normal exit (libFuzzer's
+// own end skips that: scripts/fuzz.sh gives each run its own TMPDIR and removes it).
 const std::filesystem::path& scratch_folder();
 
 // Writes the bytes to scratch_folder() / name (creating folders) and returns the path.
