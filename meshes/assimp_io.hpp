@@ -3,7 +3,8 @@
 // ascii and binary, OBJ, PLY, OFF, 3DS, COLLADA, glTF, ...), and STL, OBJ and PLY written with
 // its exporter.
 //
-// Reading: all meshes of the file with their node transforms applied
+// Reading: the scene validated by assimp (aiProcess_ValidateDataStructure: face indices within
+// the vertex list, ...), all meshes of the file with their node transforms applied
 // (aiProcess_PreTransformVertices), identical vertices joined (aiProcess_JoinIdenticalVertices)
 // and then vertices within 1e-6 of the bounding-box diagonal merged. Faces are NOT triangulated:
 // quadrilaterals stay quadrilaterals (OBJ and PLY keep them; STL has only triangles), polygons
@@ -23,7 +24,9 @@
 namespace hydrobem::meshes {
 
 // Throws InputError(path, 0, ...) when the file is missing, assimp cannot read it (with
-// assimp's message), or it holds no faces.
+// assimp's message), it holds no faces, a vertex is NaN or infinite or a face names a vertex
+// that does not exist. A PLY file's header is checked first (meshes/ply_header.hpp: assimp hangs
+// on some broken ones), with the line of the fault.
 Mesh read_with_assimp(const std::string& path);
 
 enum class ExportFormat { StlAscii, StlBinary, Obj, PlyAscii, PlyBinary };

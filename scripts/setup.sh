@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs hydrobem's build dependencies (Debian 12 packages only) when missing.
 # Usage: scripts/setup.sh        (as root, or with sudo available)
+#        scripts/setup.sh fuzz   also clang-14 with libFuzzer and its OpenMP (scripts/fuzz.sh)
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -11,6 +12,7 @@ packages=(
   python3-xarray python3-netcdf4   # our NetCDF files as xarray users see them; the Python module
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # python/, its tests, examples
 )
+[[ ${1:-} != fuzz ]] || packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
