@@ -149,7 +149,7 @@ std::vector<ExactDetection> cases_of(Ship ship) {
     testing::ExactCase c = hiding(ship, {{Cause::PassingShipSuction, {{"suction_gain", gain}}}});
     if (!fpso) c.passing_abeam_time = kTankerAbeamTime;
     v.push_back({s + "suction_" + std::to_string(static_cast<int>(gain)), c, Cause::PassingShipSuction,
-                 testing::relative_parameter_check("suction_gain", 0.3), {}});
+                 testing::relative_parameter_check("suction_gain", 0.1), {}});
   }
   v.push_back({s + "time_1", hiding(ship, {{Cause::GaugeTimeOffset, {{"time_offset_s", 1.0}}}}), Cause::GaugeTimeOffset,
                testing::relative_parameter_check("time_offset_s", 0.1), {}});

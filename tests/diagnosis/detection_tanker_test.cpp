@@ -5,7 +5,9 @@
 // 150 deg, the passing ship stated (abeam at 1100 s: the tanker's repeats are scored from about
 // 620 s, four e-folding times of its roll), noise 3 % of the gauge's rms and 5 % of each
 // motion's, 5 repeats of 1800 s at 1 Hz. As for the FPSO's time-domain cases the diagnosis is
-// given the stepper's radiation model (the truth's), one pass.
+// given the stepper's radiation model (the truth's), one pass. Every cause at two sizes (the
+// mooring springs at the exact cases' detectable size only: their softer size is a known miss
+// there), two null experiments.
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -92,16 +94,44 @@ TEST_P(TankerDetection, NamesTheHiddenCauseAndRecoversItsParameterOrNamesNone) {
   EXPECT_NEAR(value, truth, tolerance) << c.check.what << testing::explain(d);
 }
 
-// Tolerances as the exact-synthesis cases state them (detection_exact_test.cpp).
+// Every cause at two sizes, as the exact-synthesis cases hide them, with their tolerances
+// (detection_exact_test.cpp).
+Effect springs(double c11, double c22, double c66) {
+  return Effect{Cause::HorizontalRestoring, {{"c11_n_per_m", c11}, {"c22_n_per_m", c22}, {"c66_n_m_per_rad", c66}}};
+}
+
 INSTANTIATE_TEST_SUITE_P(
     TimeDomainTruth, TankerDetection,
     ::testing::Values(
         TankerCase{"none", {}, {}, 11},
+        TankerCase{"none_12", {}, {}, 12},
         TankerCase{"roll_3e8", {{Cause::ViscousRollDamping, {{"b44_linear", 3e8}}}},
                    testing::equivalent_damping_check(Mode::Roll, 12.7, 0.1)},
+        TankerCase{"roll_15e7", {{Cause::ViscousRollDamping, {{"b44_linear", 1.5e8}}}},
+                   testing::equivalent_damping_check(Mode::Roll, 12.7, 0.1)},
+        TankerCase{"pitch_4e10", {{Cause::ViscousPitchDamping, {{"b55_linear", 4e10}}}},
+                   testing::equivalent_damping_check(Mode::Pitch, 9.4, 0.1)},
+        TankerCase{"pitch_2e10", {{Cause::ViscousPitchDamping, {{"b55_linear", 2e10}}}},
+                   testing::equivalent_damping_check(Mode::Pitch, 9.4, 0.1)},
         TankerCase{"heading_10", {{Cause::HeadingOffset, {{"heading_offset_deg", 10.0}}}}, testing::parameter_check("heading_offset_deg", 1.0)},
+        TankerCase{"heading_4", {{Cause::HeadingOffset, {{"heading_offset_deg", -4.0}}}}, testing::parameter_check("heading_offset_deg", 1.0)},
+        TankerCase{"kelvin_12", {{Cause::FrequencyDependentHeading, {{"speed_m_s", 12.0}}}}, testing::relative_parameter_check("speed_m_s", 0.1)},
+        TankerCase{"kelvin_14", {{Cause::FrequencyDependentHeading, {{"speed_m_s", 14.0}}}}, testing::relative_parameter_check("speed_m_s", 0.1)},
+        TankerCase{"suction_1", {{Cause::PassingShipSuction, {{"suction_gain", 1.0}}}}, testing::relative_parameter_check("suction_gain", 0.1)},
+        TankerCase{"suction_2", {{Cause::PassingShipSuction, {{"suction_gain", 2.0}}}}, testing::relative_parameter_check("suction_gain", 0.1)},
+        TankerCase{"time_1", {{Cause::GaugeTimeOffset, {{"time_offset_s", 1.0}}}}, testing::relative_parameter_check("time_offset_s", 0.1)},
+        TankerCase{"time_05", {{Cause::GaugeTimeOffset, {{"time_offset_s", -0.5}}}}, testing::relative_parameter_check("time_offset_s", 0.1)},
         TankerCase{"inertia_13225", {{Cause::InertiaError, {{"roll_inertia_factor", 1.3225}}}},
-                   testing::relative_parameter_check("roll_inertia_factor", 0.1)}),
+                   testing::relative_parameter_check("roll_inertia_factor", 0.1)},
+        TankerCase{"inertia_11025", {{Cause::InertiaError, {{"roll_inertia_factor", 1.1025}}}},
+                   testing::relative_parameter_check("roll_inertia_factor", 0.1)},
+        TankerCase{"gm_minus05", {{Cause::GmError, {{"gm_change_m", -0.5}}}}, testing::relative_parameter_check("gm_change_m", 0.1)},
+        TankerCase{"gm_plus03", {{Cause::GmError, {{"gm_change_m", 0.3}}}}, testing::relative_parameter_check("gm_change_m", 0.1)},
+        TankerCase{"springs_2e7", {springs(2.0e7, 2.0e7, 7.5e10)}, testing::relative_parameter_check("c22_n_per_m", 0.1)},
+        TankerCase{"misaligned_frame_6", {{Cause::SensorMisalignment, {{"misalignment_deg", 6.0}}}}, testing::frame_rotation_check(0.6)},
+        TankerCase{"misaligned_frame_3", {{Cause::SensorMisalignment, {{"misalignment_deg", 3.0}}}}, testing::frame_rotation_check(0.6)},
+        TankerCase{"gain_110", {{Cause::WaveGaugeGain, {{"gauge_gain", 1.10}}}}, testing::parameter_check("gauge_gain", 0.015)},
+        TankerCase{"gain_105", {{Cause::WaveGaugeGain, {{"gauge_gain", 1.05}}}}, testing::parameter_check("gauge_gain", 0.0075)}),
     tanker_case_name);
 
 }  // namespace
