@@ -6,8 +6,8 @@
 // 620 s, four e-folding times of its roll), noise 3 % of the gauge's rms and 5 % of each
 // motion's, 5 repeats of 1800 s at 1 Hz. As for the FPSO's time-domain cases the diagnosis is
 // given the stepper's radiation model (the truth's), one pass. Every cause at two sizes (the
-// mooring springs at the exact cases' detectable size only: their softer size is a known miss
-// there), two null experiments.
+// mooring springs at the exact cases' 2e7 N/m and a stiffer 4e7: their softer 8e6 is a known
+// miss there), two null experiments.
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -128,6 +128,7 @@ INSTANTIATE_TEST_SUITE_P(
         TankerCase{"gm_minus05", {{Cause::GmError, {{"gm_change_m", -0.5}}}}, testing::relative_parameter_check("gm_change_m", 0.1)},
         TankerCase{"gm_plus03", {{Cause::GmError, {{"gm_change_m", 0.3}}}}, testing::relative_parameter_check("gm_change_m", 0.1)},
         TankerCase{"springs_2e7", {springs(2.0e7, 2.0e7, 7.5e10)}, testing::relative_parameter_check("c22_n_per_m", 0.1)},
+        TankerCase{"springs_4e7", {springs(4.0e7, 4.0e7, 1.5e11)}, testing::relative_parameter_check("c22_n_per_m", 0.1)},
         TankerCase{"misaligned_frame_6", {{Cause::SensorMisalignment, {{"misalignment_deg", 6.0}}}}, testing::frame_rotation_check(0.6)},
         TankerCase{"misaligned_frame_3", {{Cause::SensorMisalignment, {{"misalignment_deg", 3.0}}}}, testing::frame_rotation_check(0.6)},
         TankerCase{"gain_110", {{Cause::WaveGaugeGain, {{"gauge_gain", 1.10}}}}, testing::parameter_check("gauge_gain", 0.015)},
