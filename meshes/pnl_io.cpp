@@ -117,6 +117,7 @@ Mesh read_nemoh_dat(const std::string& path) {
   NodeTable nodes;
   while (true) {
     f = next_data_fields(reader, line, "node (or the closing '0' line)");
+    if (f.empty()) reader.fail("node number", "expected: node_number x y z, or the closing '0' line");
     const long id = reader.to_long(f[0], "node number");
     if (id == 0) break;
     const std::string name = "node " + std::to_string(id);

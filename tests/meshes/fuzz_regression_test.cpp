@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "meshes/mesh_io.hpp"
+#include "meshes/pnl_io.hpp"
 #include "tests/core/input_error_of.hpp"
 
 namespace hydrobem::meshes {
@@ -51,6 +52,16 @@ TEST(FuzzRegression, PlyWithABrokenMagicLineIsRefusedNotACrash) {
   EXPECT_EQ(e.file(), path);
   EXPECT_EQ(e.line(), 1);
   EXPECT_EQ(e.field(), "magic");
+}
+
+// fuzz_nemoh: a node line of separators only (",,,,") split into no fields, and the reader took
+// the first of none (undefined behaviour, caught by UBSan).
+TEST(FuzzRegression, NemohNodeLineWithoutFieldsIsRefusedNamingTheLine) {
+  const std::string path = (kRegressions / "nemoh_node_line_of_commas.dat").string();
+  const InputError e = input_error_of([&] { read_nemoh_dat(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.field(), "node number");
+  EXPECT_EQ(e.line(), 2);
 }
 
 }  // namespace
