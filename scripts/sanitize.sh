@@ -41,10 +41,13 @@ launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # Without the Python module: loaded into an unsanitized python it would need the sanitizer
 # runtime preloaded; its tests check the binding, the C++ under it is tested here directly.
+# -O1 -g1 (line tables only), as the sanitizers' and libFuzzer's documentation suggest: the
+# stack traces keep file and line, and the build takes half the time of -O2 -g (measured on
+# panel/gmres.cpp with gcc 12: 8.4 s against 17.3 s of CPU).
 if [[ ! -f $dir/build.ninja ]]; then
   nice -n 19 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${compiler[@]}" \
     "${launcher[@]}" -DHYDROBEM_SANITIZE=address,undefined -DHYDROBEM_BUILD_BENCH=OFF \
-    -DHYDROBEM_BUILD_PYTHON=OFF > /dev/null
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DHYDROBEM_BUILD_PYTHON=OFF > /dev/null
 fi
 [[ $configure_only -eq 0 ]] || exit 0
 
