@@ -27,6 +27,11 @@ void Progress::update(std::size_t done) {
   std::fflush(stderr);
 }
 
+void Progress::update(std::size_t done, std::size_t total) {
+  total_ = total;
+  update(done);
+}
+
 void Progress::finish() {
   if (enabled_) std::fprintf(stderr, "\n");
 }

@@ -21,6 +21,7 @@ class Progress {
  public:
   Progress(std::string label, std::size_t total, bool enabled);
   void update(std::size_t done);  // done = steps finished so far
+  void update(std::size_t done, std::size_t total);  // ... of `total` steps now
   void finish();
 
  private:

@@ -32,7 +32,6 @@
 #include "core/cancellation.hpp"
 #include "core/error.hpp"
 #include "core/process_group.hpp"
-#include "run/frequency_distribution.hpp"
 
 namespace hydrobem::app {
 namespace {
@@ -213,16 +212,15 @@ void run_solve(const SolveArguments& args, const ProcessGroup& processes) {
   }
   throw_errors_together(processes, error);
   // The sweep's steps: every frequency, and omega = 0 and infinity when the limits are wanted;
-  // of them, this process's share (all of them in one process).
-  const std::size_t steps = spec.omega.size() + (spec.frequency_limits ? 2 : 0);
-  const std::size_t share = run::steps_of_rank(steps, processes.rank(), processes.size()).size();
-  Progress progress(processes.size() > 1 ? "rank 0's frequency" : "frequency", share,
+  // of them, this process's share (all of them in one process), as the sweep counts them.
+  Progress progress(processes.size() > 1 ? "rank 0's frequency" : "frequency",
+                    spec.omega.size() + (spec.frequency_limits ? 2 : 0),
                     root && progress_wanted(args.quiet));
   const Interruption interruption;
   std::optional<RunResult> solved;
   try {
     solved = run_case(
-        spec, processes, [&](std::size_t done, std::size_t) { progress.update(done); },
+        spec, processes, [&](std::size_t done, std::size_t total) { progress.update(done, total); },
         &interruption.cancellation());
   } catch (const Cancelled& c) {
     progress.finish();

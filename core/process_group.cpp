@@ -70,6 +70,13 @@ bool started_by_mpi_launcher() {
   return false;
 }
 
+int launcher_rank() {
+  for (const char* variable : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}) {
+    if (const char* value = std::getenv(variable)) return std::atoi(value);
+  }
+  return 0;
+}
+
 std::string encode_error(std::exception_ptr error) {
   MessageWriter out;
   if (!error) {
@@ -127,6 +134,10 @@ void throw_first_error(const std::vector<std::string>& messages) {
 }
 
 void throw_errors_together(const ProcessGroup& group, std::exception_ptr error) {
+  if (group.size() == 1) {  // the error itself, of its own type
+    if (error) std::rethrow_exception(error);
+    return;
+  }
   const std::vector<std::string> messages = group.gather(encode_error(error));
   std::string verdict;  // rank 0's: empty when no process had an error
   if (group.rank() == 0) {

@@ -50,6 +50,10 @@ std::unique_ptr<ProcessGroup> join_process_group();
 // PMIx variables of MPICH's Hydra and Slurm).
 bool started_by_mpi_launcher();
 
+// The rank an MPI launcher gave this process, from its environment (OMPI_COMM_WORLD_RANK,
+// PMI_RANK, PMIX_RANK), without joining MPI; 0 when none is set.
+int launcher_rank();
+
 // An exception as a message and back: InputError (file, line, field, message), NumericalError,
 // Cancelled (counts), any other hydrobem::Error or std::exception (its text; thrown back as
 // hydrobem::Error or std::runtime_error). encode_error(nullptr) is the message of no error.
@@ -66,6 +70,7 @@ void throw_first_error(const std::vector<std::string>& messages);
 // process had one, every process throws: rank 0 the lowest rank's error (a cancellation only
 // when no rank had another error, its counts summed over the ranks), the other ranks their own
 // or, where they had none, an Error saying that another rank failed. Returns when none had one.
+// A process alone rethrows its own exception.
 void throw_errors_together(const ProcessGroup& group, std::exception_ptr error);
 
 }  // namespace hydrobem

@@ -12,24 +12,28 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "panel/class_operators.hpp"
 #include "panel/influence_matrices.hpp"
 #include "panel/symmetry_group.hpp"
 
 namespace hydrobem::panel {
 namespace {
 
-// OpenBLAS's own thread count (global to the process), set for a scope and restored after it:
-// concurrent frequencies each factorise on their own thread.
-class BlasThreads {
+// OpenBLAS's own thread count (global to the process) set to one for a scope when `one`, and
+// restored after it: concurrent frequencies each factorise on their own thread.
+class OneBlasThread {
  public:
-  explicit BlasThreads(int threads) : previous_(openblas_get_num_threads()) {
-    openblas_set_num_threads(threads);
+  explicit OneBlasThread(bool one) : one_(one), previous_(openblas_get_num_threads()) {
+    if (one_) openblas_set_num_threads(1);
   }
-  ~BlasThreads() { openblas_set_num_threads(previous_); }
-  BlasThreads(const BlasThreads&) = delete;
-  BlasThreads& operator=(const BlasThreads&) = delete;
+  ~OneBlasThread() {
+    if (one_) openblas_set_num_threads(previous_);
+  }
+  OneBlasThread(const OneBlasThread&) = delete;
+  OneBlasThread& operator=(const OneBlasThread&) = delete;
 
  private:
+  bool one_;
   int previous_;
 };
 
@@ -45,21 +49,33 @@ struct Outcome {
 
 }  // namespace
 
+std::size_t warm_start_chain(const BoundarySurface& surface, const SolverOptions& options) {
+  GreenFunctionChoice wave;  // every frequency's: the lid counted (system_unknowns)
+  wave.kind = GreenFunctionChoice::Kind::Wave;
+  return solves_iteratively(options, system_unknowns(surface, wave)) ? kWarmStartChain : 1;
+}
+
+std::optional<std::size_t> warm_start_source(std::size_t frequency, std::size_t chain) {
+  HYDROBEM_VERIFY(chain > 0, "warm-start chains of 0 frequencies");
+  if (frequency % chain == 0) return std::nullopt;
+  return frequency - 1;
+}
+
 bool single_threaded_systems(const BoundarySurface& surface, const SolverOptions& options) {
   if (options.concurrent_frequencies > 0) return options.concurrent_frequencies > 1;
   return static_cast<long>(surface.unknowns()) <= kConcurrentSystemSize;
 }
 
 int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& options,
-                           std::size_t frequencies) {
+                           std::size_t units) {
   if (!single_threaded_systems(surface, options)) return 1;
   const int threads = omp_get_max_threads();
   const int wanted = options.concurrent_frequencies > 0 ? options.concurrent_frequencies : threads;
-  // Never more than the frequencies, the threads, or what the memory holds.
+  // Never more than the units, the threads, or what the memory holds.
   const SymmetryGroup group(surface.symmetry);
   const double per_frequency = influence_memory_bytes(surface, group);
   const int fit = static_cast<int>(std::min(1e6, memory_limit_bytes(options) / per_frequency));
-  return std::max(1, std::min({wanted, threads, fit, static_cast<int>(frequencies)}));
+  return std::max(1, std::min({wanted, threads, fit, static_cast<int>(units)}));
 }
 
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
@@ -74,74 +90,87 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
   if (request.infinite_frequency_limit) {
     limits.push_back(GreenFunctionChoice::Kind::InfiniteFrequency);
   }
-  const std::size_t total = limits.size() + request.omega.size();
+  const std::size_t frequencies = request.omega.size();
+  const std::size_t total = limits.size() + frequencies;
   std::size_t done = 0;
   auto step_done = [&] {
     ++done;
     if (progress) progress(done, total);
   };
-  if (cancel && cancel->requested()) throw Cancelled(0, request.omega.size(), "frequencies");
+  if (cancel && cancel->requested()) throw Cancelled(0, frequencies, "frequencies");
 
-  const bool one_thread_each = single_threaded_systems(surface, options);
-  const int concurrent = concurrent_frequencies(surface, options, total);
-  const std::optional<BlasThreads> blas_threads =
-      one_thread_each ? std::optional<BlasThreads>(std::in_place, 1) : std::nullopt;
-  const long count = static_cast<long>(total);
+  // The units handed to the threads: each limit, then each warm-start chain.
+  const std::size_t chain = warm_start_chain(surface, options);
+  const std::size_t chains = (frequencies + chain - 1) / chain;
   const long limit_count = static_cast<long>(limits.size());
+  const long unit_count = limit_count + static_cast<long>(chains);
+  const bool one_thread_each = single_threaded_systems(surface, options);
+  const int concurrent = concurrent_frequencies(surface, options, static_cast<std::size_t>(unit_count));
+  const OneBlasThread blas_threads(one_thread_each);
   std::vector<Outcome> outcomes(total);
   std::atomic<bool> stop{false};  // an error that ends the sweep: start no further step
-  // schedule(dynamic, 1) hands the steps out in request order, so those started (and therefore
-  // finished) when a cancellation arrives are the first ones.
+  // schedule(dynamic, 1) hands the units out in request order, so those started when a
+  // cancellation arrives are the first ones (within a chain, its first frequencies).
 #pragma omp parallel for schedule(dynamic, 1) num_threads(concurrent) if (concurrent > 1)
-  for (long step = 0; step < count; ++step) {
-    Outcome& outcome = outcomes[static_cast<std::size_t>(step)];
-    if (stop || (cancel && cancel->requested())) continue;
-    // This step's own parallel regions (the ICV is this task's: nothing leaks out of the loop).
+  for (long unit = 0; unit < unit_count; ++unit) {
+    // This unit's own parallel regions (the ICV is this task's: nothing leaks out of the loop).
     if (one_thread_each) omp_set_num_threads(1);
-    outcome.started = true;
-    if (step < limit_count) {
-      try {
-        outcome.limit = limit_added_mass(surface, limits[static_cast<std::size_t>(step)], options);
-      } catch (...) {
-        outcome.error = std::current_exception();
-        stop = true;
+    const auto first = static_cast<std::size_t>(
+        unit < limit_count ? unit : limit_count + (unit - limit_count) * static_cast<long>(chain));
+    const std::size_t end = unit < limit_count ? first + 1 : std::min(first + chain, total);
+    for (std::size_t step = first; step < end; ++step) {
+      Outcome& outcome = outcomes[step];
+      if (stop || (cancel && cancel->requested())) break;
+      outcome.started = true;
+      if (step < limits.size()) {
+        try {
+          outcome.limit = limit_added_mass(surface, limits[step], options);
+        } catch (...) {
+          outcome.error = std::current_exception();
+          stop = true;
+        }
+      } else {
+        const std::size_t f = step - limits.size();
+        const double omega = request.omega[f];
+        try {
+          // The frequency before in this chain starts the iterative solver, when it was solved.
+          const std::optional<std::size_t> source = warm_start_source(f, chain);
+          const FrequencyResult* before = nullptr;
+          if (source && outcomes[limits.size() + *source].solved) {
+            before = &*outcomes[limits.size() + *source].solved;
+          }
+          outcome.solved = solve_frequency(surface, omega, request.headings_deg, options, before);
+        } catch (const NumericalError& e) {
+          outcome.failed = FailedFrequency{omega, e.what()};
+        } catch (const std::bad_alloc&) {
+          outcome.failed = FailedFrequency{omega, "out of memory"};
+        } catch (...) {
+          outcome.error = std::current_exception();
+          stop = true;
+        }
       }
-    } else {
-      const double omega = request.omega[static_cast<std::size_t>(step - limit_count)];
-      try {
-        // One after another, the frequency before starts the iterative solver (a concurrent
-        // frequency has none: each starts from zero).
-        const long before = step - 1;
-        const FrequencyResult* previous =
-            concurrent == 1 && before >= limit_count && outcomes[static_cast<std::size_t>(before)].solved
-                ? &*outcomes[static_cast<std::size_t>(before)].solved
-                : nullptr;
-        outcome.solved = solve_frequency(surface, omega, request.headings_deg, options, previous);
-      } catch (const NumericalError& e) {
-        outcome.failed = FailedFrequency{omega, e.what()};
-      } catch (const std::bad_alloc&) {
-        outcome.failed = FailedFrequency{omega, "out of memory"};
-      } catch (...) {
-        outcome.error = std::current_exception();
-        stop = true;
-      }
-    }
 #pragma omp critical(hydrobem_sweep_progress)
-    try {  // nothing may leave a parallel region by an exception
-      step_done();
-    } catch (...) {
-      if (!outcome.error) outcome.error = std::current_exception();
-      stop = true;
+      try {  // nothing may leave a parallel region by an exception
+        step_done();
+      } catch (...) {
+        if (!outcome.error) outcome.error = std::current_exception();
+        stop = true;
+      }
     }
+  }
+  for (const Outcome& outcome : outcomes) {
+    if (outcome.error) std::rethrow_exception(outcome.error);
+  }
+  const std::size_t finished = static_cast<std::size_t>(std::count_if(
+      outcomes.begin() + limit_count, outcomes.end(), [](const Outcome& o) { return o.started; }));
+  if (finished < frequencies ||
+      std::any_of(outcomes.begin(), outcomes.begin() + limit_count,
+                  [](const Outcome& o) { return !o.started; })) {
+    throw Cancelled(finished, frequencies, "frequencies");
   }
   SweepResult result;
   for (std::size_t step = 0; step < total; ++step) {
     Outcome& outcome = outcomes[step];
-    if (outcome.error) std::rethrow_exception(outcome.error);
-    if (!outcome.started) {
-      throw Cancelled(result.solved.size() + result.failed.size(), request.omega.size(),
-                      "frequencies");
-    }
     if (outcome.limit) {
       (limits[step] == GreenFunctionChoice::Kind::ZeroFrequency ? result.added_mass_zero
                                                                 : result.added_mass_infinite) =

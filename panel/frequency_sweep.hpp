@@ -9,11 +9,22 @@
 // the threads of one small LU wait on each other more than they work, whereas separate
 // frequencies share nothing (SolverOptions::concurrent_frequencies; automatic by default, and
 // only as many at once as the memory limit allows). Either way the results come in the order of
-// the request and the progress counts up one step at a time. A small system's results do not
-// depend on the thread count, nor on the other frequencies of the request, so a run may spread
-// its frequencies over processes and still write the bytes of one; a large one's do, at
-// round-off, since OpenBLAS's threaded LU and products round differently with different thread
-// counts (measured with OpenBLAS 0.3.21).
+// the request and the progress counts up one step at a time.
+//
+// Warm-start chains (iterative method): the frequencies are cut into chains of kWarmStartChain
+// consecutive ones of the request (the last one may be shorter). A chain starts from zero; each
+// later frequency of it starts GMRES from the solution of the one before (panel/gmres.hpp: a
+// guess is used only where it helps). The chains, not the frequencies, are what runs
+// concurrently, each chain's frequencies one after another. So which frequency starts a
+// frequency depends on the request alone, never on the threads or on how a run shares its
+// frequencies among processes (run/frequency_distribution.hpp gives whole chains to each rank).
+//
+// A small system's results therefore do not depend on the thread count, nor on the chains other
+// than its own, so a run may spread its chains over processes and still write the bytes of one;
+// a large one's do, at round-off, since OpenBLAS's threaded LU and products round differently
+// with different thread counts (measured with OpenBLAS 0.3.21): the same bytes need the same
+// OMP_NUM_THREADS in every process (README: Many machines).
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -30,6 +41,14 @@ namespace hydrobem::panel {
 // less CPU and wall time than one after another at 968, 1936, 2048 and 3872 unknowns; beyond,
 // untried, the threaded LU of one large system is efficient and the memory would double.
 inline constexpr long kConcurrentSystemSize = 4000;
+
+// Frequencies per warm-start chain of the iterative method. Measured on the 2-core development
+// machine (bench/RESULTS.md, issue 17, "warm-start chains"): starting every frequency from the
+// one before saved 7.6 % of the GMRES steps on a 1200-panel hemisphere (16 frequencies) and
+// 0.8-2.4 % on the 2000-panel Esso Osaka hull (8 frequencies 0.2 and 0.05 Hz apart); chains of
+// 4 keep 5.9 % and 0.5-2.1 %, and still leave 11 units (the limits and 9 chains) of a 33-frequency
+// run to share among the threads or the ranks (chains of 8: 7).
+inline constexpr std::size_t kWarmStartChain = 4;
 
 struct SweepRequest {
   std::vector<double> omega;         // rad/s, > 0
@@ -61,13 +80,22 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
                         const SolverOptions& options, const SweepProgress& progress = {},
                         const Cancellation* cancel = nullptr);
 
+// The frequencies per warm-start chain for this surface and these options: kWarmStartChain
+// when its frequencies' systems are solved iteratively, else 1 (the direct method has no start
+// vector: every frequency is a chain of its own).
+std::size_t warm_start_chain(const BoundarySurface& surface, const SolverOptions& options);
+
+// The frequency (index into SweepRequest::omega) whose solution starts frequency `frequency`'s
+// GMRES in chains of `chain` frequencies: the one before it, or none at the start of a chain.
+std::optional<std::size_t> warm_start_source(std::size_t frequency, std::size_t chain);
+
 // True when solve_sweep solves each system of this surface on one thread (OpenMP and OpenBLAS):
 // small systems by default (kConcurrentSystemSize), or options.concurrent_frequencies > 1.
 bool single_threaded_systems(const BoundarySurface& surface, const SolverOptions& options);
 
-// How many steps (limits and frequencies) solve_sweep solves at once for this surface, these
-// options and `steps` steps.
+// How many units (limits and warm-start chains) solve_sweep solves at once for this surface,
+// these options and `units` units.
 int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& options,
-                           std::size_t steps);
+                           std::size_t units);
 
 }  // namespace hydrobem::panel

@@ -1,5 +1,6 @@
 #include "run/frequency_distribution.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <exception>
 
@@ -61,22 +62,31 @@ std::size_t sweep_steps(const panel::SweepRequest& request) {
          request.omega.size();
 }
 
-std::vector<std::size_t> steps_of_rank(std::size_t steps, int rank, int ranks) {
+std::vector<std::size_t> steps_of_rank(const panel::SweepRequest& request, std::size_t chain,
+                                       int rank, int ranks) {
   HYDROBEM_VERIFY(ranks > 0 && rank >= 0 && rank < ranks, "rank " << rank << " of " << ranks);
+  HYDROBEM_VERIFY(chain > 0, "warm-start chains of 0 frequencies");
+  const std::size_t steps = sweep_steps(request);
+  const std::size_t limits = steps - request.omega.size();
+  const std::size_t chains = (request.omega.size() + chain - 1) / chain;
   std::vector<std::size_t> mine;
-  for (std::size_t s = static_cast<std::size_t>(rank); s < steps; s += static_cast<std::size_t>(ranks)) {
-    mine.push_back(s);
+  for (std::size_t unit = static_cast<std::size_t>(rank); unit < limits + chains;
+       unit += static_cast<std::size_t>(ranks)) {
+    const std::size_t first = unit < limits ? unit : limits + (unit - limits) * chain;
+    const std::size_t end = unit < limits ? first + 1 : std::min(first + chain, steps);
+    for (std::size_t s = first; s < end; ++s) mine.push_back(s);
   }
   return mine;
 }
 
-panel::SweepRequest share_of(const panel::SweepRequest& request, int rank, int ranks) {
+panel::SweepRequest share_of(const panel::SweepRequest& request, std::size_t chain, int rank,
+                             int ranks) {
   panel::SweepRequest share;
   share.headings_deg = request.headings_deg;
   share.zero_frequency_limit = false;
   share.infinite_frequency_limit = false;
   const std::size_t limits = sweep_steps(request) - request.omega.size();
-  for (std::size_t s : steps_of_rank(sweep_steps(request), rank, ranks)) {
+  for (std::size_t s : steps_of_rank(request, chain, rank, ranks)) {
     if (s >= limits) {
       share.omega.push_back(request.omega[s - limits]);
     } else if (s == 0 && request.zero_frequency_limit) {
@@ -171,7 +181,7 @@ std::string encode_share(const panel::SweepRequest& share, const panel::SweepRes
   return out.bytes();
 }
 
-panel::SweepResult merge_shares(const panel::SweepRequest& request,
+panel::SweepResult merge_shares(const panel::SweepRequest& request, std::size_t chain,
                                 const std::vector<std::string>& messages) {
   const int ranks = static_cast<int>(messages.size());
   std::vector<std::string> errors;
@@ -183,11 +193,15 @@ panel::SweepResult merge_shares(const panel::SweepRequest& request,
 
   std::vector<DecodedShare> shares;
   for (const std::string& m : messages) shares.push_back(decode_share(m));
+  std::vector<std::size_t> owner(sweep_steps(request));  // the rank of each step
+  for (int r = 0; r < ranks; ++r) {
+    for (std::size_t s : steps_of_rank(request, chain, r, ranks)) owner[s] = static_cast<std::size_t>(r);
+  }
   std::vector<std::size_t> next_limit(messages.size()), next_frequency(messages.size());
   const std::size_t limits = sweep_steps(request) - request.omega.size();
   panel::SweepResult result;
   for (std::size_t s = 0; s < sweep_steps(request); ++s) {
-    const auto r = s % static_cast<std::size_t>(ranks);
+    const std::size_t r = owner[s];
     DecodedShare& share = shares[r];
     if (s < limits) {
       HYDROBEM_VERIFY(next_limit[r] < share.limits.size(), "rank " << r << " lacks a limit");
@@ -213,10 +227,11 @@ panel::SweepResult merge_shares(const panel::SweepRequest& request,
 }
 
 std::optional<panel::SweepResult> distributed_sweep(
-    const ProcessGroup& group, const panel::SweepRequest& request, bool with_potentials,
+    const ProcessGroup& group, const panel::SweepRequest& request, std::size_t chain,
+    bool with_potentials,
     const std::function<panel::SweepResult(const panel::SweepRequest& share)>& solve_share) {
   if (group.size() == 1) return solve_share(request);
-  const panel::SweepRequest share = share_of(request, group.rank(), group.size());
+  const panel::SweepRequest share = share_of(request, chain, group.rank(), group.size());
   std::string message;
   std::exception_ptr error;
   try {
@@ -237,7 +252,7 @@ std::optional<panel::SweepResult> distributed_sweep(
       // counted with the other ranks' (merge_shares), unless one of them failed otherwise
     }
   }
-  return merge_shares(request, messages);
+  return merge_shares(request, chain, messages);
 }
 
 }  // namespace hydrobem::run

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <numbers>
 #include <sstream>
 
@@ -548,11 +549,19 @@ std::optional<RunResult> run_case(const RunSpec& spec, const ProcessGroup& proce
   request.headings_deg = spec.headings_deg;
   request.zero_frequency_limit = spec.frequency_limits;
   request.infinite_frequency_limit = spec.frequency_limits;
-  std::chrono::steady_clock::time_point start;
+  // Every process builds the surface (an error on any of them stops all, rank 0 saying why),
+  // whose method decides how the frequencies are chained and therefore shared.
+  std::exception_ptr error;
+  try {
+    run.emplace(prepare_run(spec, result));
+  } catch (...) {
+    error = std::current_exception();
+  }
+  throw_errors_together(processes, error);
+  const auto start = std::chrono::steady_clock::now();
   const std::optional<panel::SweepResult> sweep = distributed_sweep(
-      processes, request, wants_drift_or_points(spec), [&](const panel::SweepRequest& share) {
-        run.emplace(prepare_run(spec, result));
-        start = std::chrono::steady_clock::now();
+      processes, request, panel::warm_start_chain(run->surface, run->options),
+      wants_drift_or_points(spec), [&](const panel::SweepRequest& share) {
         return panel::solve_sweep(run->surface, share, run->options, progress, cancel);
       });
   if (!sweep) return std::nullopt;  // another rank than 0: its share is with rank 0

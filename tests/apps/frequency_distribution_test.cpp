@@ -8,6 +8,7 @@
 #include <complex>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,13 +44,22 @@ void expect_identical(const panel::FrequencyResult& a, const panel::FrequencyRes
   }
 }
 
+panel::SweepRequest frequencies(std::size_t count, bool limits) {
+  panel::SweepRequest request;
+  for (std::size_t k = 0; k < count; ++k) request.omega.push_back(0.1 * static_cast<double>(k + 1));
+  request.headings_deg = {0.0};
+  request.zero_frequency_limit = request.infinite_frequency_limit = limits;
+  return request;
+}
+
 TEST(FrequencySplit, GivesEveryStepToOneRankRoundRobin) {
+  const panel::SweepRequest request = frequencies(33, true);  // 35 steps with the two limits
+  const std::size_t steps = sweep_steps(request);
   for (int ranks : {1, 2, 3, 7, 40}) {
-    const std::size_t steps = 35;  // 33 frequencies and the two limits
     std::vector<int> owner(steps, -1);
     std::size_t fewest = steps, most = 0;
     for (int r = 0; r < ranks; ++r) {
-      const std::vector<std::size_t> mine = steps_of_rank(steps, r, ranks);
+      const std::vector<std::size_t> mine = steps_of_rank(request, 1, r, ranks);
       fewest = std::min(fewest, mine.size());
       most = std::max(most, mine.size());
       for (std::size_t s : mine) {
@@ -64,11 +74,64 @@ TEST(FrequencySplit, GivesEveryStepToOneRankRoundRobin) {
   }
 }
 
+// Warm-start chains (panel::warm_start_source): whatever the ranks, each rank's share, cut into
+// chains again as panel/'s sweep cuts it, starts every frequency from the same frequency as the
+// whole request does in one process; each step goes to one rank, a chain to one rank whole.
+TEST(ChainSplit, EveryFrequencyStartsFromTheSameOneWhateverTheRanks) {
+  for (bool limits : {false, true}) {
+    for (std::size_t count : {1u, 7u, 8u, 33u}) {
+      const panel::SweepRequest request = frequencies(count, limits);
+      const std::size_t first_frequency = sweep_steps(request) - count;
+      for (std::size_t chain : {1u, 3u, 4u, 40u}) {
+        for (int ranks : {1, 2, 3, 5, 40}) {
+          std::vector<int> owner(sweep_steps(request), -1);
+          for (int r = 0; r < ranks; ++r) {
+            const panel::SweepRequest share = share_of(request, chain, r, ranks);
+            const std::vector<std::size_t> mine = steps_of_rank(request, chain, r, ranks);
+            ASSERT_EQ(mine.size(), sweep_steps(share));
+            std::vector<std::size_t> global;  // share frequency k is request frequency global[k]
+            for (std::size_t s : mine) {
+              EXPECT_EQ(owner[s], -1) << "step " << s << " given twice";
+              owner[s] = r;
+              if (s >= first_frequency) global.push_back(s - first_frequency);
+            }
+            ASSERT_EQ(global.size(), share.omega.size());
+            for (std::size_t k = 0; k < global.size(); ++k) {
+              EXPECT_EQ(share.omega[k], request.omega[global[k]]);
+              const std::optional<std::size_t> in_share = panel::warm_start_source(k, chain);
+              const std::optional<std::size_t> in_request = panel::warm_start_source(global[k], chain);
+              ASSERT_EQ(in_share.has_value(), in_request.has_value())
+                  << "frequency " << global[k] << ", chains of " << chain << ", " << ranks << " ranks";
+              if (in_share) {
+                EXPECT_EQ(global[*in_share], *in_request);
+              }
+            }
+          }
+          for (int o : owner) EXPECT_GE(o, 0) << "a step given to none";
+          // A chain's frequencies on one rank.
+          for (std::size_t f = 1; f < count; ++f) {
+            if (panel::warm_start_source(f, chain)) {
+              EXPECT_EQ(owner[first_frequency + f], owner[first_frequency + f - 1]);
+            }
+          }
+        }
+      }
+    }
+  }
+  // Chains of 4 over 2 ranks: A(0) and chain 1 to rank 0, A(inf) and chain 2 to rank 1, ...
+  const panel::SweepRequest ten = frequencies(10, true);
+  EXPECT_EQ(steps_of_rank(ten, 4, 0, 2), (std::vector<std::size_t>{0, 2, 3, 4, 5, 10, 11}));
+  EXPECT_EQ(steps_of_rank(ten, 4, 1, 2), (std::vector<std::size_t>{1, 6, 7, 8, 9}));
+  EXPECT_EQ(panel::warm_start_source(0, 4), std::nullopt);
+  EXPECT_EQ(panel::warm_start_source(3, 4), std::optional<std::size_t>(2));
+  EXPECT_EQ(panel::warm_start_source(4, 4), std::nullopt);
+}
+
 TEST(FrequencySplit, SharesTheLimitsAndFrequenciesInRequestOrder) {
   panel::SweepRequest request;
   request.omega = {0.5, 1.0, 1.5, 2.0, 2.5};
   request.headings_deg = {0.0, 90.0};
-  const panel::SweepRequest first = share_of(request, 0, 2), second = share_of(request, 1, 2);
+  const panel::SweepRequest first = share_of(request, 1, 0, 2), second = share_of(request, 1, 1, 2);
   // Steps: A(0), A(inf), 0.5, 1.0, 1.5, 2.0, 2.5.
   EXPECT_TRUE(first.zero_frequency_limit);
   EXPECT_FALSE(first.infinite_frequency_limit);
@@ -78,11 +141,11 @@ TEST(FrequencySplit, SharesTheLimitsAndFrequenciesInRequestOrder) {
   EXPECT_EQ(second.omega, (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(first.headings_deg, request.headings_deg);
   request.zero_frequency_limit = false;  // only A(inf): steps A(inf), 0.5, 1.0, ...
-  const panel::SweepRequest only_infinite = share_of(request, 0, 2);
+  const panel::SweepRequest only_infinite = share_of(request, 1, 0, 2);
   EXPECT_FALSE(only_infinite.zero_frequency_limit);
   EXPECT_TRUE(only_infinite.infinite_frequency_limit);
   EXPECT_EQ(only_infinite.omega, (std::vector<double>{1.0, 2.0}));
-  EXPECT_TRUE(share_of(request, 9, 10).omega.empty());  // more ranks than steps: nothing to do
+  EXPECT_TRUE(share_of(request, 1, 9, 10).omega.empty());  // more ranks than steps: nothing to do
 }
 
 TEST(FrequencyMessage, KeepsEveryDoublesBits) {
@@ -126,10 +189,10 @@ TEST(DistributedSweep, ThreeRanksSharesMergedAreTheOneProcessSweepBitForBit) {
   const panel::SweepResult whole = panel::solve_sweep(surface, request, options);
   std::vector<std::string> messages;
   for (int rank = 0; rank < 3; ++rank) {
-    const panel::SweepRequest share = share_of(request, rank, 3);
+    const panel::SweepRequest share = share_of(request, 1, rank, 3);
     messages.push_back(encode_share(share, panel::solve_sweep(surface, share, options), true));
   }
-  const panel::SweepResult merged = merge_shares(request, messages);
+  const panel::SweepResult merged = merge_shares(request, 1, messages);
   ASSERT_EQ(merged.solved.size(), whole.solved.size());
   EXPECT_TRUE(merged.failed.empty());
   for (std::size_t f = 0; f < whole.solved.size(); ++f) {
@@ -138,6 +201,38 @@ TEST(DistributedSweep, ThreeRanksSharesMergedAreTheOneProcessSweepBitForBit) {
   ASSERT_TRUE(merged.added_mass_zero && merged.added_mass_infinite);
   EXPECT_TRUE(identical(*merged.added_mass_zero, *whole.added_mass_zero));
   EXPECT_TRUE(identical(*merged.added_mass_infinite, *whole.added_mass_infinite));
+}
+
+// The iterative method: the frequencies go in warm-start chains, whole chains to each rank, and
+// the merged sweep is still the one-process sweep bit for bit (every frequency started from the
+// same one).
+TEST(DistributedSweep, IterativeChainsOnThreeRanksAreTheOneProcessSweepBitForBit) {
+  panel::SolverOptions options;
+  options.method = panel::SolveMethod::Iterative;
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 200;
+  const panel::BoundarySurface surface =
+      panel::build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  const std::size_t chain = panel::warm_start_chain(surface, options);
+  ASSERT_EQ(chain, panel::kWarmStartChain);
+  panel::SweepRequest request;
+  request.omega = {0.4, 0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0};  // 2 whole chains and a short one
+  request.headings_deg = {0.0, 90.0};
+  request.zero_frequency_limit = request.infinite_frequency_limit = false;
+  const panel::SweepResult whole = panel::solve_sweep(surface, request, options);
+  for (int ranks : {2, 3}) {
+    std::vector<std::string> messages;
+    for (int rank = 0; rank < ranks; ++rank) {
+      const panel::SweepRequest share = share_of(request, chain, rank, ranks);
+      messages.push_back(encode_share(share, panel::solve_sweep(surface, share, options), true));
+    }
+    const panel::SweepResult merged = merge_shares(request, chain, messages);
+    ASSERT_EQ(merged.solved.size(), whole.solved.size()) << ranks << " ranks";
+    for (std::size_t f = 0; f < whole.solved.size(); ++f) {
+      EXPECT_EQ(merged.solved[f].solver.iterations, whole.solved[f].solver.iterations);
+      expect_identical(merged.solved[f], whole.solved[f]);
+    }
+  }
 }
 
 panel::FrequencyResult fake_frequency(double omega) {
@@ -159,8 +254,8 @@ TEST(DistributedSweep, FailedFrequenciesKeepTheirReasonsAndPlaces) {
   second.solved = {fake_frequency(4.0)};
   second.failed = {{2.0, "out of memory"}};
   const panel::SweepResult merged =
-      merge_shares(request, {encode_share(share_of(request, 0, 2), first, false),
-                             encode_share(share_of(request, 1, 2), second, false)});
+      merge_shares(request, 1, {encode_share(share_of(request, 1, 0, 2), first, false),
+                                encode_share(share_of(request, 1, 1, 2), second, false)});
   ASSERT_EQ(merged.solved.size(), 2u);
   EXPECT_EQ(merged.solved[0].omega, 1.0);
   EXPECT_EQ(merged.solved[1].omega, 4.0);
@@ -179,14 +274,14 @@ TEST(DistributedSweep, ARanksErrorReachesRankZero) {
   request.zero_frequency_limit = request.infinite_frequency_limit = false;
   panel::SweepResult first;
   first.solved = {fake_frequency(1.0)};  // rank 0 of 3 has 1.0 only
-  const std::string ok = encode_share(share_of(request, 0, 3), first, false);
+  const std::string ok = encode_share(share_of(request, 1, 0, 3), first, false);
   const auto error_of = [](auto exception) {
     return 'E' + encode_error(std::make_exception_ptr(exception));
   };
   const std::string bad_input = error_of(InputError("hull.gdf", 12, "vertex", "not a number"));
   const std::string cancelled = error_of(Cancelled(0, 1, "frequencies"));
   try {
-    merge_shares(request, {ok, cancelled, bad_input});
+    merge_shares(request, 1, {ok, cancelled, bad_input});
     FAIL() << "merged although rank 2 failed";
   } catch (const InputError& e) {  // the other error goes before a cancellation
     EXPECT_EQ(e.file(), "hull.gdf");
@@ -195,7 +290,7 @@ TEST(DistributedSweep, ARanksErrorReachesRankZero) {
     EXPECT_EQ(e.message(), "not a number");
   }
   try {
-    merge_shares(request, {error_of(Cancelled(1, 2, "frequencies")), cancelled, cancelled});
+    merge_shares(request, 1, {error_of(Cancelled(1, 2, "frequencies")), cancelled, cancelled});
     FAIL() << "merged although every rank was cancelled";
   } catch (const Cancelled& c) {  // the frequencies finished on every rank
     EXPECT_EQ(c.done(), 1u);

@@ -3,10 +3,12 @@
 // and its concurrent frequencies: the results of solving them one after another, in the same
 // order, with the progress counting up one step at a time; a small system's results bit for bit
 // the same whatever the thread count and whatever else the request asks for (what MPI ranks
-// sharing a run's frequencies rely on: run/frequency_distribution.hpp).
+// sharing a run's frequencies rely on: run/frequency_distribution.hpp); the iterative method's
+// warm-start chains, each frequency started from the one before in its chain whatever the threads.
 #include "panel/frequency_sweep.hpp"
 
 #include <algorithm>
+#include <complex>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -200,6 +202,54 @@ TEST(SmallSystemSweep, IsBitForBitTheSameWhateverTheThreadsAndTheOtherFrequencie
   expect_identical(*one.added_mass_infinite, *two.added_mass_infinite, "A(inf)");
   for (std::size_t f = 0; f < 2; ++f) expect_identical(one.solved[f], two.solved[f]);
   expect_identical(one.solved[1], alone.solved[0]);
+}
+
+// The iterative method's warm-start chains: a chain's first frequency starts from zero, each
+// later one from the solution of the one before (bit for bit what solve_frequency gives with
+// that start, and not what it gives from zero), whatever the thread count: the chains, not the
+// frequencies, run concurrently.
+TEST(IterativeSweep, StartsEachFrequencyOfAChainFromTheOneBeforeWhateverTheThreads) {
+  SolverOptions options;
+  options.method = SolveMethod::Iterative;
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 200;
+  const BoundarySurface surface =
+      build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  ASSERT_EQ(warm_start_chain(surface, options), kWarmStartChain);
+  ASSERT_EQ(warm_start_chain(surface, SolverOptions{}), 1u) << "the direct method has no chains";
+  SweepRequest request;
+  for (std::size_t k = 0; k < kWarmStartChain + 2; ++k) request.omega.push_back(0.5 + 0.2 * k);
+  request.headings_deg = {0.0, 45.0};
+  request.zero_frequency_limit = request.infinite_frequency_limit = false;
+  const int threads = omp_get_max_threads(), blas_threads = openblas_get_num_threads();
+  omp_set_num_threads(1);
+  openblas_set_num_threads(1);
+  const SweepResult one = solve_sweep(surface, request, options);
+  omp_set_num_threads(2);
+  openblas_set_num_threads(2);
+  const SweepResult two = solve_sweep(surface, request, options);
+  ASSERT_EQ(one.solved.size(), request.omega.size());
+  ASSERT_EQ(two.solved.size(), request.omega.size());
+  for (std::size_t f = 0; f < request.omega.size(); ++f) expect_identical(one.solved[f], two.solved[f]);
+
+  // The second chain's two frequencies, each solved alone on one thread as the sweep solves them.
+  omp_set_num_threads(1);
+  openblas_set_num_threads(1);
+  const std::size_t start = kWarmStartChain, warm = kWarmStartChain + 1;
+  const FrequencyResult cold =
+      solve_frequency(surface, request.omega[start], request.headings_deg, options);
+  const FrequencyResult from_before = solve_frequency(surface, request.omega[warm], request.headings_deg,
+                                                      options, &one.solved[start]);
+  const FrequencyResult from_zero =
+      solve_frequency(surface, request.omega[warm], request.headings_deg, options);
+  omp_set_num_threads(threads);
+  openblas_set_num_threads(blas_threads);
+  expect_identical(cold, one.solved[start]);
+  expect_identical(from_before, one.solved[warm]);
+  EXPECT_NE(std::memcmp(from_zero.radiation_potential.data(), one.solved[warm].radiation_potential.data(),
+                        sizeof(std::complex<double>) * from_zero.radiation_potential.size()),
+            0)
+      << "the chain's second frequency was not started from the first";
 }
 
 }  // namespace
