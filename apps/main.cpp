@@ -2,9 +2,11 @@
 // libraries and prints; no physics here. Each subcommand lives in its own apps/*_command.cpp.
 #include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "apps/command_registry.hpp"
 #include "core/error.hpp"
+#include "core/process_group.hpp"
 
 namespace hydrobem::app {
 std::vector<CommandEntry>& command_registry() {
@@ -22,6 +24,23 @@ int main(int argc, char** argv) {
   std::sort(registry.begin(), registry.end(),
             [](const CommandEntry& a, const CommandEntry& b) { return a.order < b.order; });
   for (const auto& entry : registry) entry.setup(app);
+  // Under an MPI launcher only `solve` shares its work among the ranks (README: Many machines);
+  // any other subcommand would run once per rank, each copy writing the same files: refused,
+  // rank 0 saying why.
+  if (argc > 1 && hydrobem::started_by_mpi_launcher()) {
+    const std::string command = argv[1];
+    const bool other = std::any_of(registry.begin(), registry.end(), [&](const CommandEntry& e) {
+      return e.name.substr(0, e.name.find(' ')) == command;
+    });
+    if (other && command != "solve") {
+      if (hydrobem::launcher_rank() == 0) {
+        std::cerr << "hydrobem: error: `hydrobem " << command
+                  << "` runs in one process (with OMP_NUM_THREADS threads); only `hydrobem solve` "
+                     "spreads its work over MPI ranks: run it without mpirun\n";
+      }
+      return 1;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # `mpirun -n 2 hydrobem solve` against one process (a CTest test of HYDROBEM_MPI builds): every
-# output file the same, byte for byte (cmp), for a run file (limits, RAOs, every format) and for a
-# WAMIT input set (mean drift: the potentials travel to rank 0); the same summary on stdout; a
-# bad input stops both ranks with a non-zero exit and its message, once.
+# output file the same, byte for byte (cmp), for a run file (limits, RAOs, every format), for a
+# WAMIT input set (mean drift: the potentials travel to rank 0) and for an iterative run (GMRES,
+# each frequency started from the one before in its warm-start chain: the same chains on 1 and 2
+# ranks); the same summary on stdout; a bad input stops both ranks with a non-zero exit and its
+# message, once; another subcommand than solve is refused under mpirun, its reason shown once.
 # Usage: mpi_solve_test.sh HYDROBEM MPIEXEC TEST_DATA
 set -euo pipefail
 hydrobem=$1 mpiexec=$2 data=$3
@@ -46,6 +48,9 @@ compare() {
 compare run_file "$data/runs/hemisphere_small.toml"
 cp "$data"/runs/sphere_two_frequencies.{pot,cfg,frc} "$data/runs/sphere.gdf" "$work/"
 compare wamit_input "$work/sphere_two_frequencies.pot"
+compare iterative "$data/runs/hemisphere_iterative.toml"
+grep -q '"method": "iterative"' <("$hydrobem" solve "$data/runs/hemisphere_iterative.toml" \
+    -o "$work/iterative/json" --quiet --json) || { echo "FAIL iterative: not solved by GMRES"; exit 1; }
 
 # An input error on both ranks: a non-zero exit, the message shown once (by rank 0).
 if two_ranks solve "$work/missing.toml" >"$work/bad.out" 2>"$work/bad.err"; then
@@ -55,3 +60,12 @@ fi
 shown=$(grep -c "hydrobem: error: .*missing.toml" "$work/bad.err" || true)
 [ "$shown" -eq 1 ] || { echo "FAIL: the error was shown $shown times"; cat "$work/bad.err"; exit 1; }
 echo "ok: a bad input stops both ranks, its message shown once"
+
+# Another subcommand under mpirun: refused (each rank would run all of it), the reason shown once.
+if two_ranks hydrostatics "$work/sphere.gdf" >"$work/other.out" 2>"$work/other.err"; then
+  echo "FAIL: hydrostatics under mpirun exited with 0"
+  exit 1
+fi
+shown=$(grep -c "hydrobem: error: .hydrobem hydrostatics. runs in one process" "$work/other.err" || true)
+[ "$shown" -eq 1 ] || { echo "FAIL: the refusal was shown $shown times"; cat "$work/other.err"; exit 1; }
+echo "ok: another subcommand than solve is refused under mpirun, its reason shown once"
