@@ -2,6 +2,8 @@
 // with their kind and fields, and an error on any rank stops every rank, rank 0 throwing it.
 #include "core/process_group.hpp"
 
+#include <cstdlib>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -83,6 +85,9 @@ TEST(ErrorsTogether, StopEveryRankWhenAnyFailed) {
   EXPECT_NO_THROW(throw_errors_together(alone, nullptr));
   EXPECT_THROW(throw_errors_together(alone, std::make_exception_ptr(InputError("f", 2, "g", "h"))),
                InputError);
+  // ... the exception itself, not a copy rebuilt from its message (which would be a runtime_error).
+  EXPECT_THROW(throw_errors_together(alone, std::make_exception_ptr(std::bad_alloc())),
+               std::bad_alloc);
   // Rank 1, well, while rank 0 failed: it stops too.
   const SecondRank after_failure(encoded(InputError("hull.gdf", 3, "panel", "degenerate")));
   EXPECT_THROW(throw_errors_together(after_failure, nullptr), Error);
@@ -92,6 +97,20 @@ TEST(ErrorsTogether, StopEveryRankWhenAnyFailed) {
                NumericalError);
   // No rank failed.
   EXPECT_NO_THROW(throw_errors_together(SecondRank(""), nullptr));
+}
+
+// The launcher's rank from its environment (Open MPI's, then MPICH's and PMIx's), 0 without one.
+TEST(LauncherRank, ComesFromTheLaunchersEnvironment) {
+  ::unsetenv("OMPI_COMM_WORLD_RANK");
+  ::unsetenv("PMI_RANK");
+  ::unsetenv("PMIX_RANK");
+  EXPECT_EQ(launcher_rank(), 0);
+  ::setenv("PMI_RANK", "5", 1);
+  EXPECT_EQ(launcher_rank(), 5);
+  ::setenv("OMPI_COMM_WORLD_RANK", "3", 1);
+  EXPECT_EQ(launcher_rank(), 3);
+  ::unsetenv("OMPI_COMM_WORLD_RANK");
+  ::unsetenv("PMI_RANK");
 }
 
 }  // namespace
