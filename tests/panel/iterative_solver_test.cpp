@@ -107,7 +107,7 @@ TEST(IterativeSolver, ReportsItsOperatorAndASweepStartsEachFrequencyFromTheOneBe
   const meshes::Mesh quarter = meshes::read_gdf(kData + "01_hemisphere_R1_deep_quarter/sphere.GDF");
   SolverOptions options;
   options.method = SolveMethod::Iterative;
-  options.concurrent_frequencies = 1;  // one after another: each starts from the one before
+  options.concurrent_frequencies = 2;  // a warm-start chain's frequencies in order all the same
   const BoundarySurface surface = build_boundary_surface(quarter, options);
   const auto n = static_cast<double>(surface.unknowns());
   SweepRequest request;
