@@ -48,9 +48,9 @@ struct SolverOptions {
   double quadrature_tolerance = 1e-4;
   // Refuse a run whose matrices would need more memory than this (bytes); 0 = 80% of RAM.
   double memory_limit_bytes = 0.0;
-  // Frequencies solved at once by solve_sweep, each on one thread, instead of one after another
-  // with the threads inside each (panel/frequency_sweep.hpp); 0 = automatic: as many as there are
-  // OpenMP threads when one frequency's systems are small and the memory allows, else 1.
+  // Frequencies (iterative method: warm-start chains) solved at once by solve_sweep, each on one
+  // thread, instead of one after another with the threads inside (panel/frequency_sweep.hpp);
+  // 0 = automatic: as many as the OpenMP threads for small systems if memory allows, else 1.
   int concurrent_frequencies = 0;
 
   // The linear solver of every class system (SolveMethod above).
