@@ -62,14 +62,18 @@ class ChebyshevSeries1D {
         for (int m = 0; m < F; ++m) coefficients_[j][m] += value[m] * T[j] * transform_weight(j, N);
     }
   }
-  std::array<double, F> operator()(double x) const {
+  std::array<double, F> operator()(double x) const { return leading<F>(x); }
+  // The first G of the F functions only (the same sums, in the same order, as operator()).
+  template <int G>
+  std::array<double, G> leading(double x) const {
+    static_assert(1 <= G && G <= F);
     std::array<double, N> T;
     chebyshev_values<N>((x - center_) * inverse_half_, T);
-    std::array<double, F> out{};
+    std::array<double, G> out{};
 #pragma GCC unroll 32
     for (int j = 0; j < N; ++j)
 #pragma GCC unroll 8
-      for (int m = 0; m < F; ++m) out[m] += coefficients_[j][m] * T[j];
+      for (int m = 0; m < G; ++m) out[m] += coefficients_[j][m] * T[j];
     return out;
   }
 
@@ -110,22 +114,29 @@ class ChebyshevSeries2D {
       }
     }
   }
-  std::array<double, F> operator()(double x, double y) const {
+  std::array<double, F> operator()(double x, double y) const { return leading<F>(x, y); }
+  // The first G of the F functions only: the same sums, in the same order, as operator()'s first
+  // G outputs (so the same bits), for G/F of the multiplications.
+  template <int G>
+  std::array<double, G> leading(double x, double y) const {
+    static_assert(1 <= G && G <= F);
     std::array<double, N> Tx;
     std::array<double, M> Ty;
     chebyshev_values<N>((x - center_x_) * inverse_half_x_, Tx);
     chebyshev_values<M>((y - center_y_) * inverse_half_y_, Ty);
-    // acc[k F + m] = Σ_j c_jkm T_j(x): M·F independent lanes; then the short sums over k.
-    std::array<double, M * F> acc{};
+    // acc[k G + m] = Σ_j c_jkm T_j(x): M·G independent lanes; then the short sums over k.
+    std::array<double, M * G> acc{};
 #pragma GCC unroll 32
     for (int j = 0; j < N; ++j)
-#pragma GCC unroll 64
-      for (int l = 0; l < M * F; ++l) acc[l] += Tx[j] * coefficients_[j][l];
-    std::array<double, F> out{};
+#pragma GCC unroll 32
+      for (int k = 0; k < M; ++k)
+#pragma GCC unroll 8
+        for (int m = 0; m < G; ++m) acc[k * G + m] += Tx[j] * coefficients_[j][k * F + m];
+    std::array<double, G> out{};
 #pragma GCC unroll 32
     for (int k = 0; k < M; ++k)
 #pragma GCC unroll 8
-      for (int m = 0; m < F; ++m) out[m] += acc[k * F + m] * Ty[k];
+      for (int m = 0; m < G; ++m) out[m] += acc[k * G + m] * Ty[k];
     return out;
   }
 

@@ -30,9 +30,15 @@ const Tables& tables() {
   return *instance;
 }
 
+// {J0, J1}(X) for X < 24 (Derivatives false: J0 alone, J1 left 0).
+template <bool Derivatives = true>
 std::array<double, 2> bessel_j0_j1(const Tables& t, double X) {
   const int piece = std::min(static_cast<int>(X), bessel_pieces - 1);
-  return t.bessel[piece](X);
+  if constexpr (Derivatives) {
+    return t.bessel[piece](X);
+  } else {
+    return {t.bessel[piece].leading<1>(X)[0], 0.0};
+  }
 }
 
 // J_ν and Y_ν (ν = 0, 1) for x ≥ 24 by Hankel's asymptotic expansion (A&S 9.2.5, 9.2.6, 9.2.9,
@@ -78,24 +84,42 @@ FarBessel far_bessel(double x) {
   return {P0 * c - Q0 * s, P1 * s + Q1 * c, P0 * s + Q0 * c, -P1 * c + Q1 * s};
 }
 
+// Derivatives false: Y1 left 0.
+template <bool Derivatives = true>
 FarBessel far_bessel(const Tables& t, double X) {
-  const auto [J0, J1, Y0, Y1] = t.far_bessel[static_cast<int>(X - table_size)](X);
-  return {J0, J1, Y0, Y1};
+  const auto& series = t.far_bessel[static_cast<int>(X - table_size)];
+  if constexpr (Derivatives) {
+    const auto [J0, J1, Y0, Y1] = series(X);
+    return {J0, J1, Y0, Y1};
+  } else {
+    const auto [J0, J1, Y0] = series.leading<3>(X);
+    return {J0, J1, Y0, 0.0};
+  }
 }
 
+// The regions below: with Derivatives false only F is computed (dF_dX, dF_dY left 0), by the same
+// operations as with them, so F has the same bits either way.
+template <bool Derivatives>
 DeepWaterKernel near_field(const Tables& t, double X, double Y, double rho) {
   if (rho == 0.0) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     return {{-inf, -2.0 * pi}, 0.0, {inf, 2.0 * pi}};
   }
   const double decay = std::exp(-Y);
-  const auto [J0, J1] = bessel_j0_j1(t, X);
+  const auto [J0, J1] = bessel_j0_j1<Derivatives>(t, X);
   const double inv_rho = 1.0 / rho, mu = Y * inv_rho;
   const int radial = std::min(static_cast<int>(rho * (near_pieces / near_radius)), near_pieces - 1);
   const int angular = std::min(static_cast<int>(mu * near_mu_pieces), near_mu_pieces - 1);
-  const auto [S, S_X] = t.near[radial * near_mu_pieces + angular](rho, mu);
-  const double log_rho = std::log(rho), decay_J0 = decay * J0;
+  const auto& series = t.near[radial * near_mu_pieces + angular];
+  const double log_rho = std::log(rho);
   DeepWaterKernel k;
+  if constexpr (!Derivatives) {
+    const double decay_J0 = decay * J0;
+    k.F = {series.leading<1>(rho, mu)[0] - 2.0 * decay_J0 * log_rho, -2.0 * pi * decay_J0};
+    return k;
+  }
+  const auto [S, S_X] = series(rho, mu);
+  const double decay_J0 = decay * J0;
   k.F = {S - 2.0 * decay_J0 * log_rho, -2.0 * pi * decay_J0};
   k.dF_dX = {X * inv_rho * (S_X - 2.0 * decay_J0 / (Y + rho)) + 2.0 * decay * J1 * log_rho,
              2.0 * pi * decay * J1};
@@ -103,13 +127,19 @@ DeepWaterKernel near_field(const Tables& t, double X, double Y, double rho) {
   return k;
 }
 
+template <bool Derivatives>
 DeepWaterKernel middle_field(const Tables& t, double X, double Y, double rho) {
   const double decay = std::exp(-Y);
-  const auto [J0, J1] = bessel_j0_j1(t, X);
+  const auto [J0, J1] = bessel_j0_j1<Derivatives>(t, X);
   const int i = std::min(static_cast<int>(X * (1.0 / square)), squares - 1);
   const int j = std::min(static_cast<int>(Y * (1.0 / square)), squares - 1);
-  const auto [F, F_X] = t.middle[i * squares + j](X, Y);
+  const auto& series = t.middle[i * squares + j];
   DeepWaterKernel k;
+  if constexpr (!Derivatives) {
+    k.F = {series.leading<1>(X, Y)[0], -2.0 * pi * decay * J0};
+    return k;
+  }
+  const auto [F, F_X] = series(X, Y);
   k.F = {F, -2.0 * pi * decay * J0};
   k.dF_dX = {F_X, 2.0 * pi * decay * J1};
   k.dF_dY = -k.F - 2.0 / rho;
@@ -118,45 +148,56 @@ DeepWaterKernel middle_field(const Tables& t, double X, double Y, double rho) {
 
 // ρ ≥ 24: Re F = N − 2π e^{−Y} Y0(X) with N from its table; F_Y = −F − 2/ρ holds for N and
 // for the oscillatory part separately (e^{−Y} Y0 and e^{−Y} J0 satisfy f_Y = −f).
+template <bool Derivatives>
 DeepWaterKernel far_field(const Tables& t, double X, double Y, double rho) {
   const double inv_rho = 1.0 / rho, far_t = table_size * inv_rho, mu = Y * inv_rho;
   const int radial = std::min(static_cast<int>(far_t * far_t_pieces), far_t_pieces - 1);
   const int angular = std::min(static_cast<int>(mu * far_mu_pieces), far_mu_pieces - 1);
-  const auto [g, h] = t.far[radial * far_mu_pieces + angular](far_t, mu);
+  const auto& series = t.far[radial * far_mu_pieces + angular];
+  const auto [g, h] = Derivatives ? series(far_t, mu) : std::array{series.leading<1>(far_t, mu)[0], 0.0};
   const double N = -2.0 * g * inv_rho, N_X = 2.0 * X * h * inv_rho * inv_rho * inv_rho;
   const double decay = std::exp(-Y);
   DeepWaterKernel k;
   if (X >= table_size) {
-    const FarBessel b = X < far_bessel_size ? far_bessel(t, X) : far_bessel(X);
+    const FarBessel b = X < far_bessel_size ? far_bessel<Derivatives>(t, X) : far_bessel(X);
     // −2π e^{−Y} (Y0 + i J0) = −2πi e^{−Y} H0^(2)(X): the outgoing wave.
     k.F = {N - 2.0 * pi * decay * b.Y0, -2.0 * pi * decay * b.J0};
     k.dF_dX = {N_X + 2.0 * pi * decay * b.Y1, 2.0 * pi * decay * b.J1};
   } else {
     // Y ≥ 24: the series is taken for Re F itself; the terms e^{−Y} (Y0, A)(X) it leaves out are
     // below 1e-8 of |F| (e^{−24} < 4e-11); the imaginary part is kept exactly.
-    const auto [J0, J1] = bessel_j0_j1(t, X);
+    const auto [J0, J1] = bessel_j0_j1<Derivatives>(t, X);
     k.F = {N, -2.0 * pi * decay * J0};
     k.dF_dX = {N_X, 2.0 * pi * decay * J1};
   }
-  k.dF_dY = -k.F - 2.0 * inv_rho;
+  if constexpr (Derivatives) k.dF_dY = -k.F - 2.0 * inv_rho;
   return k;
+}
+
+template <bool Derivatives>
+DeepWaterKernel kernel(double X, double Y) {
+  const Tables& t = tables();
+  const double rho = std::sqrt(X * X + Y * Y);
+  if (X >= table_size || Y >= table_size) return far_field<Derivatives>(t, X, Y, rho);
+  if (X < near_size && Y < near_size) return near_field<Derivatives>(t, X, Y, rho);
+  return middle_field<Derivatives>(t, X, Y, rho);
 }
 
 }  // namespace
 
-DeepWaterKernel deep_water_kernel(double X, double Y) {
-  const Tables& t = tables();
-  const double rho = std::sqrt(X * X + Y * Y);
-  if (X >= table_size || Y >= table_size) return far_field(t, X, Y, rho);
-  if (X < near_size && Y < near_size) return near_field(t, X, Y, rho);
-  return middle_field(t, X, Y, rho);
-}
+DeepWaterKernel deep_water_kernel(double X, double Y) { return kernel<true>(X, Y); }
+
+std::complex<double> deep_water_kernel_value(double X, double Y) { return kernel<false>(X, Y).F; }
 
 std::array<double, 2> bessel_j0_j1(double x) {
   const Tables& t = tables();
   if (x < table_size) return bessel_j0_j1(t, x);
   const FarBessel b = x < far_bessel_size ? far_bessel(t, x) : far_bessel(x);
   return {b.J0, b.J1};
+}
+
+std::complex<double> deep_water_wave_green(double R, double v, double K) {
+  return K * deep_water_kernel_value(K * R, -K * v);
 }
 
 WaveTerms deep_water_wave_terms(double R, double v, double K) {

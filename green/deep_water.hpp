@@ -43,6 +43,10 @@ namespace hydrobem::green {
 // G_wave(R, v) and its derivatives; R ≥ 0, v ≤ 0, K > 0.
 WaveTerms deep_water_wave_terms(double R, double v, double K);
 
+// G_wave(R, v) alone: deep_water_wave_terms(R, v, K).G, the same bits, for about half the
+// arithmetic (no derivative series), for integrands that need G only (a lid panel's ∫ G dS).
+std::complex<double> deep_water_wave_green(double R, double v, double K);
+
 // G_wave(x, ξ) and its gradient with respect to x (z ≤ 0, ζ ≤ 0, K > 0).
 GreenValue deep_water_wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K);
 
@@ -56,6 +60,8 @@ struct DeepWaterKernel {
   std::complex<double> dF_dY;
 };
 DeepWaterKernel deep_water_kernel(double X, double Y);
+// deep_water_kernel(X, Y).F alone, the same bits.
+std::complex<double> deep_water_kernel_value(double X, double Y);
 
 // {J0(x), J1(x)} for x ≥ 0, to ~1e-10 absolute: the Chebyshev series (x < 128) and Hankel
 // asymptotics the kernel itself uses (also used by the finite-depth quadrature).

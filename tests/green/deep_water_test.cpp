@@ -100,6 +100,25 @@ TEST(DeepWaterGreen, WaveTermsScaleTheKernelByTheWaveNumber) {
   EXPECT_LT(std::abs(t.dG_dv + K * K * std::complex<double>(ref.dF_dY)) / (K * scale), six_digits);
 }
 
+TEST(DeepWaterGreen, ValueAloneHasTheBitsOfTheFullEvaluation) {
+  // deep_water_kernel_value / deep_water_wave_green skip the derivative series but must return
+  // F and G_wave exactly as the full evaluation does, in every region: near (X, Y < 2), middle
+  // (< 24), far with the tabulated Bessel functions (24 <= X < 128) and with Hankel's expansion
+  // (X >= 128), and far with Y >= 24 and X < 24; both points on the surface (Y = 0) included.
+  for (const double X : {0.0, 1e-3, 0.7, 1.99, 2.0, 5.3, 23.9, 24.0, 60.5, 127.9, 128.0, 400.0}) {
+    for (const double Y : {0.0, 1e-4, 0.3, 1.99, 2.0, 11.0, 23.99, 24.0, 70.0}) {
+      if (X == 0.0 && Y == 0.0) continue;  // the singular point
+      const DeepWaterKernel full = deep_water_kernel(X, Y);
+      const std::complex<double> value = deep_water_kernel_value(X, Y);
+      EXPECT_EQ(value.real(), full.F.real()) << "X = " << X << ", Y = " << Y;
+      EXPECT_EQ(value.imag(), full.F.imag()) << "X = " << X << ", Y = " << Y;
+      const double K = 1.7, R = X / K, v = -Y / K;
+      EXPECT_EQ(deep_water_wave_green(R, v, K), deep_water_wave_terms(R, v, K).G)
+          << "X = " << X << ", Y = " << Y;
+    }
+  }
+}
+
 TEST(DeepWaterGreen, FarFieldMatchesTheOutgoingHankelAsymptote) {
   // e^{iωt}: outgoing is H0^(2): F → −2πi e^{−Y} H0^(2)(X) − 2/ρ + O(1/ρ²) (Newman 1985 far field).
   // H0^(1) (incoming) would flip the sign of the real oscillation, by 2π e^{−Y}|Y0| ≫ 3/ρ².
