@@ -14,6 +14,7 @@
 #include "green/finite_depth.hpp"
 #include "green/finite_depth_limits.hpp"
 #include "green/panel_quadrature.hpp"
+#include "green/planar_log_integral.hpp"
 #include "green/rankine_panel.hpp"
 #include "panel/huge_pages.hpp"
 
@@ -153,8 +154,22 @@ class InfluenceAssembler {
     Complex wave;
     const green::PanelMultipole& m = surface_.lid.multipole[l];
     const double scale = std::min((x - m.centroid).norm(), inv_K_);
-    if (self) {
-      // Both points on the free surface: G_wave ~ log R at xi = x (Duffy-graded rule).
+    if (self && !finite_) {
+      // Both points on the free surface: Re G_wave = -2K ln R + a remainder with R^2 ln R at
+      // worst (green/deep_water.hpp: Re F = S - 2 e^-Y J0(X) ln rho, J0 - 1 = O(X^2)). The log
+      // exactly (green/planar_log_integral.hpp), the remainder by the Duffy rule: 6 points, 2
+      // graded levels reach 1e-12 relative for K size <= 0.6 and 1e-11 at K size 2.4 against a
+      // 10-point, 14-level reference (3 times fewer evaluations than the (6, 8) rule on G_wave
+      // itself, 1e-9 there).
+      auto remainder = [&](const Vec3& xi) {
+        const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
+        const double R = std::sqrt(dx * dx + dy * dy);
+        return green::deep_water_wave_green(R, 0.0, green_.K) + 2.0 * green_.K * std::log(R);
+      };
+      wave = green::integrate_singular(panel, x, 6, 2, remainder) -
+             2.0 * green_.K * green::planar_log_integral(panel, x);
+    } else if (self) {
+      // Finite depth: G_wave ~ log R at xi = x (Duffy-graded rule on G_wave itself).
       wave = green::integrate_singular(panel, x, 6, 8, integrand);
     } else if (!finite_ && surface_.lid.size[l] < 0.5 * scale) {
       const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
@@ -214,7 +229,7 @@ class InfluenceAssembler {
     const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
     const double R = std::sqrt(dx * dx + dy * dy);
     if (finite_) return finite_->wave_terms(R, std::min(x.z(), 0.0), std::min(xi.z(), 0.0)).G;
-    return green::deep_water_wave_terms(R, std::min(x.z() + xi.z(), 0.0), green_.K).G;
+    return green::deep_water_wave_green(R, std::min(x.z() + xi.z(), 0.0), green_.K);
   }
 
   // (G_wave, dG_wave/dn_xi) for the source normal n (wave_green_and_source_derivative).
