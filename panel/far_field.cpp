@@ -12,8 +12,10 @@ using Complex = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr Complex kI(0.0, 1.0);
 
-// The sums of every column of `potentials` (column k: the potential of mode modes[k]), with E and
-// dE/dn computed once per quadrature point for all of them.
+// The sums of every column of `potentials` (column k: the potential of mode modes[k]). On a panel
+// (image) phi, n_j and n are constant and dE/dn = E (K n_z + i K d.n), so its part of H_j is
+//     sum_q w_q (phi dE_q/dn - E_q n_j) = (phi (K n_z + i K d.n) - n_j) sum_q w_q E_q:
+// one sum of E over the panel's quadrature points serves every mode.
 Eigen::VectorXcd kochin_sums(const BoundarySurface& surface, const SymmetryGroup& group,
                              const Eigen::MatrixXcd& potentials, const std::vector<int>& modes,
                              double K, double theta) {
@@ -28,16 +30,17 @@ Eigen::VectorXcd kochin_sums(const BoundarySurface& surface, const SymmetryGroup
     const QuadraturePoint* points = surface.body.points(p, 2);
     for (int m = 0; m < group.size(); ++m) {
       const Eigen::Vector3d n = group.reflect(surface.body.normal[p], m);
+      Complex E_sum(0.0, 0.0);
       for (int q = 0; q < 4; ++q) {
         const Eigen::Vector3d x = group.reflect(points[q].point, m);
-        const Complex E = std::exp(K * x.z() + kI * K * direction.dot(x));
-        const Complex dE_dn = E * (K * n.z() + kI * K * direction.dot(n));
-        for (std::size_t k = 0; k < count; ++k) {
-          const Eigen::Index col = static_cast<Eigen::Index>(k);
-          const double sign = group.character(classes[k], m);  // phi and n_j on image m
-          H[col] += sign * points[q].weight *
-                    (potentials(row, col) * dE_dn - E * surface.mode_normal(row, modes[k]));
-        }
+        E_sum += points[q].weight * std::exp(K * x.z() + kI * K * direction.dot(x));
+      }
+      const Complex dE_dn_over_E = K * n.z() + kI * K * direction.dot(n);
+      for (std::size_t k = 0; k < count; ++k) {
+        const Eigen::Index col = static_cast<Eigen::Index>(k);
+        const double sign = group.character(classes[k], m);  // phi and n_j on image m
+        H[col] += sign * (potentials(row, col) * dE_dn_over_E -
+                          surface.mode_normal(row, modes[k])) * E_sum;
       }
     }
   }
