@@ -17,6 +17,7 @@
 #include "green/planar_log_integral.hpp"
 #include "green/rankine_panel.hpp"
 #include "panel/huge_pages.hpp"
+#include "panel/wave_centroid_batch.hpp"
 
 namespace hydrobem::panel {
 namespace {
@@ -43,11 +44,6 @@ green::WaveTerms centroid_wave_terms(const Vec3& x, const Vec3& centroid, double
   return green::deep_water_wave_terms(std::sqrt(px * px + py * py),
                                       std::min(x.z() + centroid.z(), 0.0), K);
 }
-
-// The centroid rule of the header with the wave terms at (x, centroid) given.
-Eigen::Vector2cd centroid_rule_from_terms(const green::WaveTerms& t, const Vec3& x,
-                                          const Vec3& centroid, double area,
-                                          const Eigen::Matrix3d& Q, const Vec3& n, double K);
 
 // The influence of one column panel (body or lid) at one field point: the entry of the matrices
 // before the symmetry classes are summed. Columns (and rows) number the body panels first, then
@@ -109,6 +105,32 @@ class InfluenceAssembler {
     const std::size_t nb = surface_.body.count();
     const PanelSet& set = b < nb ? surface_.body : surface_.lid;
     return centroid_wave_terms(x, set.multipole[b < nb ? b : b - nb].centroid, green_.K);
+  }
+
+  // entry(b, x, false, &terms) in two parts, for a pair that uses_centroid_rule: the entry without
+  // its wave part, and the centroid rule's inputs appended to `batch` (returns their index). Once
+  // the batch is evaluated, add_wave_part(b, batch, index, entry) gives entry() its bits.
+  Influence entry_without_wave(std::size_t b, const Vec3& x) const {
+    const std::size_t nb = surface_.body.count();
+    if (b >= nb) return {2.0 * rankine(surface_.lid, b - nb, x).source, Complex(0.0, 0.0)};
+    const green::RankinePotentials direct = rankine(b, x);
+    const green::RankinePotentials image = rankine(b, reflect_about_free_surface(x));
+    return {direct.source + image_sign_ * image.source, direct.dipole + image_sign_ * image.dipole};
+  }
+  int add_centroid_rule(std::size_t b, const Vec3& x, const green::WaveTerms& terms,
+                        WaveCentroidBatch& batch) const {
+    const std::size_t nb = surface_.body.count();
+    if (b < nb) {
+      const green::PanelMultipole& m = surface_.body.multipole[b];
+      return batch.add(terms, x, m.centroid, m.area, surface_.body.second_moment[b],
+                       surface_.body.normal[b]);
+    }
+    const green::PanelMultipole& m = surface_.lid.multipole[b - nb];
+    return batch.add(terms, x, m.centroid, m.area, surface_.lid.second_moment[b - nb], m.normal);
+  }
+  void add_wave_part(std::size_t b, const WaveCentroidBatch& batch, int i, Influence& entry) const {
+    entry.S += Complex(batch.S_re[i], batch.S_im[i]);
+    if (b < surface_.body.count()) entry.D += Complex(batch.D_re[i], batch.D_im[i]);
   }
 
  private:
@@ -173,8 +195,8 @@ class InfluenceAssembler {
       wave = green::integrate_singular(panel, x, 6, 8, integrand);
     } else if (!finite_ && surface_.lid.size[l] < 0.5 * scale) {
       const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
-      wave = centroid_rule_from_terms(t, x, m.centroid, m.area, surface_.lid.second_moment[l],
-                                      m.normal, green_.K)[0];
+      wave = wave_centroid_rule(t, x, m.centroid, m.area, surface_.lid.second_moment[l], m.normal,
+                                green_.K)[0];
     } else {
       wave = green::integrate_adaptive(corners, x, integrand, options_for(surface_.lid.size[l]));
     }
@@ -281,8 +303,8 @@ class InfluenceAssembler {
     if (!finite_ && ratio < 0.5) {
       const green::PanelMultipole& m = surface_.body.multipole[j];
       const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
-      return centroid_rule_from_terms(t, x, m.centroid, m.area, surface_.body.second_moment[j], n,
-                                      green_.K);
+      return wave_centroid_rule(t, x, m.centroid, m.area, surface_.body.second_moment[j], n,
+                                green_.K);
     }
     const int order = ratio < wave_one_point_ratio_ ? 1 : ratio < 0.5 ? 2 : ratio < 1.0 ? 3 : 0;
     if (order == 0) return green::integrate_adaptive(corners, x_image, integrand, options_for(size));
@@ -301,53 +323,6 @@ class InfluenceAssembler {
   std::optional<green::FiniteDepthGreen> finite_;  // set in finite water depth
   std::optional<green::FiniteDepthLimitGreen> limit_;  // a zero/infinite limit in finite depth
 };
-
-// The derivatives of G_wave(R, v) to the third from (G, G_R, G_v): G_v = K G + 2K / r' differentiated,
-// and Laplace's equation G_RR + G_R / R + G_vv = 0 (see the header).
-Eigen::Vector2cd centroid_rule_from_terms(const green::WaveTerms& t, const Vec3& x,
-                                          const Vec3& centroid, double area,
-                                          const Eigen::Matrix3d& Q, const Vec3& n, double K) {
-  const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
-  const double R = std::sqrt(px * px + py * py);
-  const double v = std::min(x.z() + centroid.z(), 0.0);
-  const double r2 = R * R + v * v, r = std::sqrt(r2), inv_r = 1.0 / r;
-  const double inv_r3 = inv_r * inv_r * inv_r, inv_r5 = inv_r3 * inv_r * inv_r;
-  const Complex g = t.G, g_R = t.dG_dR, g_v = t.dG_dv;
-  const Complex g_vv = K * g_v - 2.0 * K * v * inv_r3;
-  const Complex g_Rv = K * g_R - 2.0 * K * R * inv_r3;
-  // Near the axis (R < 1e-3 r') use the limits R -> 0: G_R / R -> G_RR = -G_vv / 2, G_RRR -> 0.
-  // (One division for 1/R; the divisions by R below are products with it.)
-  const bool on_axis = R < 1e-3 * r;
-  const double inv_R = on_axis ? 0.0 : 1.0 / R;
-  const double ux = on_axis ? 1.0 : px * inv_R, uy = on_axis ? 0.0 : py * inv_R;  // rho_hat
-  const Complex g_R_over_R = on_axis ? -0.5 * g_vv : g_R * inv_R;
-  const Complex g_RR = -g_R_over_R - g_vv;
-  const Complex g_vvv = K * g_vv - 2.0 * K * inv_r3 + 6.0 * K * v * v * inv_r5;
-  const Complex g_Rvv = K * g_Rv + 6.0 * K * R * v * inv_r5;
-  const Complex g_RRv = K * g_RR - 2.0 * K * inv_r3 + 6.0 * K * R * R * inv_r5;
-  const Complex g_Rv_over_R = K * g_R_over_R - 2.0 * K * inv_r3;
-  // (G_RR - G_R / R) / R and G_RRR = -(G_RR - G_R / R) / R - G_Rvv; both O(R) near the axis.
-  const Complex shear = on_axis ? Complex(0.0) : (g_RR - g_R_over_R) * inv_R;
-  const Complex g_RRR = -shear - g_Rvv;
-  // Q in blocks: horizontal A2, mixed b, vertical c; p = rho_hat . A2 rho_hat, q = rho_hat . b.
-  const double a_xx = Q(0, 0), a_xy = Q(0, 1), a_yy = Q(1, 1), b_x = Q(0, 2), b_y = Q(1, 2);
-  const double c_zz = Q(2, 2), tr = a_xx + a_yy;
-  const double a_ux = a_xx * ux + a_xy * uy, a_uy = a_xy * ux + a_yy * uy;
-  const double p = ux * a_ux + uy * a_uy, q = ux * b_x + uy * b_y;
-  // u = Q : Hessian(g) = G_RR p + (G_R / R)(tr - p) + 2 G_Rv q + G_vv c.
-  const Complex u = g_RR * p + g_R_over_R * (tr - p) + 2.0 * g_Rv * q + g_vv * c_zz;
-  // grad u: d/dzeta through R-independent v; horizontally along rho_hat and across it.
-  const Complex du_dzeta =
-      g_RRv * p + g_Rv_over_R * (tr - p) + 2.0 * g_Rvv * q + g_vvv * c_zz;
-  const Complex du_dR = g_RRR * p + shear * (tr - p) + 2.0 * g_RRv * q + g_Rvv * c_zz;
-  // d rho_hat / d xi_h = (I - rho_hat rho_hat^T) / R: d p = 2 (A2 rho_hat - p rho_hat) / R,
-  // d q = (b - q rho_hat) / R; G_RR - G_R / R and G_Rv carry the 1/R.
-  const double nu = n.x() * ux + n.y() * uy;
-  const Complex du_dn_h = du_dR * nu + 2.0 * shear * ((n.x() * a_ux + n.y() * a_uy) - p * nu) +
-                          2.0 * g_Rv_over_R * ((n.x() * b_x + n.y() * b_y) - q * nu);
-  const Complex dg_dn = g_R * nu + g_v * n.z();
-  return {area * g + 0.5 * u, area * dg_dn + 0.5 * (du_dn_h + du_dzeta * n.z())};
-}
 
 // Reciprocity of the sampled wave terms: (G, G_R, G_v) depend on the two points only through the
 // horizontal distance R and v = z + zeta, both symmetric, and every mirror M is an isometry with
@@ -487,7 +462,7 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
 
 Eigen::Vector2cd deep_water_wave_centroid_rule(const Vec3& x, const Vec3& centroid, double area,
                                                const Eigen::Matrix3d& Q, const Vec3& n, double K) {
-  return centroid_rule_from_terms(centroid_wave_terms(x, centroid, K), x, centroid, area, Q, n, K);
+  return wave_centroid_rule(centroid_wave_terms(x, centroid, K), x, centroid, area, Q, n, K);
 }
 
 
@@ -564,6 +539,19 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
     Influence* forward_values = values.data();
     Influence* backward_values = values.data() + static_cast<std::size_t>(classes) * tile_size;
     std::vector<Complex> scratch(static_cast<std::size_t>(kTile * max_multipliers));
+    // The centroid rules of one tile column's reciprocal pairs, evaluated together (SIMD), and
+    // the entries they complete (panel/wave_centroid_batch.hpp).
+    auto batch = std::make_unique<WaveCentroidBatch>();
+    std::array<Influence*, WaveCentroidBatch::kCapacity> batch_entry{};
+    std::array<std::size_t, WaveCentroidBatch::kCapacity> batch_column{};
+    const auto flush = [&] {
+      evaluate(*batch, green.K);
+      for (int i = 0; i < batch->count; ++i) {
+        assembler.add_wave_part(batch_column[static_cast<std::size_t>(i)], *batch, i,
+                                *batch_entry[static_cast<std::size_t>(i)]);
+      }
+      batch->count = 0;
+    };
 #pragma omp for schedule(dynamic, 1)
     for (std::size_t p = 0; p < tile_pairs.size(); ++p) {
       const Eigen::Index r0 = tile_pairs[p][0] * kTile, r1 = std::min(n, r0 + kTile);
@@ -587,9 +575,16 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
             Influence& ba = backward[static_cast<std::size_t>((a - r0) * kTile + (b - c0))];
             if (reciprocal[au] && reciprocal[bu] && assembler.uses_centroid_rule(bu, xa) &&
                 assembler.uses_centroid_rule(au, xb)) {
+              // entry(bu, xa, false, &terms) and entry(au, xb, false, &terms), their centroid
+              // rules deferred to the batch.
+              if (batch->count + 2 > WaveCentroidBatch::kCapacity) flush();
               const green::WaveTerms terms = assembler.centroid_terms(bu, xa);
-              ab = assembler.entry(bu, xa, false, &terms);
-              ba = assembler.entry(au, xb, false, &terms);
+              ab = assembler.entry_without_wave(bu, xa);
+              ba = assembler.entry_without_wave(au, xb);
+              const int i = assembler.add_centroid_rule(bu, xa, terms, *batch);
+              const int k = assembler.add_centroid_rule(au, xb, terms, *batch);
+              batch_entry[static_cast<std::size_t>(i)] = &ab, batch_column[static_cast<std::size_t>(i)] = bu;
+              batch_entry[static_cast<std::size_t>(k)] = &ba, batch_column[static_cast<std::size_t>(k)] = au;
             } else {
               ab = assembler.entry(bu, xa, false, nullptr);
               ba = assembler.entry(au, xb, false, nullptr);
@@ -597,6 +592,7 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
           }
         }
       }
+      flush();
       write_tile(forward_values, r0, r1, c0, c1, nb, green.K, chi, sources, scratch.data(), out);
       if (!diagonal) {
         write_tile(backward_values, c0, c1, r0, r1, nb, green.K, chi, sources, scratch.data(), out);
