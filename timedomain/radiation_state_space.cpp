@@ -92,14 +92,13 @@ GroupFit fit_group(const std::vector<int>& modes, const std::vector<double>& ome
     int i, j;
     Eigen::MatrixXd normal;
     Eigen::VectorXd rhs;
-    Eigen::LLT<Eigen::MatrixXd> factor;
     Eigen::VectorXd x;
   };
   std::vector<Entry> entries;
   double rho = 0.0;
   for (int i = 0; i < g; ++i)
     for (int j = i; j < g; ++j) {
-      Entry e{i, j, Eigen::MatrixXd::Zero(unknowns, unknowns), Eigen::VectorXd::Zero(unknowns), {}, {}};
+      Entry e{i, j, Eigen::MatrixXd::Zero(unknowns, unknowns), Eigen::VectorXd::Zero(unknowns), {}};
       for (std::size_t k = 0; k < omega.size(); ++k) {
         const double w = weight[k](i, j);
         // |b^T x - h|^2 = x^T Re(conj(b) b^T) x - 2 x^T Re(conj(b) h) + |h|^2
@@ -110,18 +109,23 @@ GroupFit fit_group(const std::vector<int>& modes, const std::vector<double>& ome
       entries.push_back(std::move(e));
     }
   rho /= static_cast<double>(entries.size());
+  // Each factor is built computed (a default-constructed Eigen::LLT leaves its info unset, and
+  // moving one reads it: undefined behaviour that UBSan reports).
+  std::vector<Eigen::LLT<Eigen::MatrixXd>> factors;
+  factors.reserve(entries.size());
   for (Entry& e : entries) {
     Eigen::MatrixXd m = e.normal;
     m.diagonal().head(n_terms).array() += rho;
-    e.factor.compute(m);
+    factors.emplace_back(m);
     e.x = Eigen::VectorXd::Zero(unknowns);
   }
   std::vector<Eigen::MatrixXd> z(static_cast<std::size_t>(n_terms), Eigen::MatrixXd::Zero(g, g)), u = z, x = z;
   for (int it = 0; it < iterations; ++it) {
-    for (Entry& e : entries) {
+    for (std::size_t n = 0; n < entries.size(); ++n) {
+      Entry& e = entries[n];
       Eigen::VectorXd rhs = e.rhs;
       for (Eigen::Index r = 0; r < n_terms; ++r) rhs[r] += rho * (z[static_cast<std::size_t>(r)](e.i, e.j) - u[static_cast<std::size_t>(r)](e.i, e.j));
-      e.x = e.factor.solve(rhs);
+      e.x = factors[n].solve(rhs);
       for (Eigen::Index r = 0; r < n_terms; ++r) x[static_cast<std::size_t>(r)](e.i, e.j) = x[static_cast<std::size_t>(r)](e.j, e.i) = e.x[r];
     }
     double primal = 0.0, dual = 0.0, size = 0.0;
