@@ -55,6 +55,41 @@ struct MidshipSection {
   }
 };
 
+// The arc lengths s (of the midship section, MidshipSection::at) of n + 1 points that split the
+// section scaled by f in y, (f y(s), z(s)), into n pieces of equal length. The scaled section's
+// arc length is int sqrt(f^2 y'(s)^2 + z'(s)^2) ds: ds on the side (y' = 0, z' = -1),
+// sqrt(f^2 sin^2 t + cos^2 t) ds on the bilge (t = (s - side) / R the angle from the side), f ds
+// on the bottom; integrated by the trapezoidal rule on a fine grid and inverted by linear
+// interpolation.
+std::vector<double> equal_girth_points(const MidshipSection& section, double f, std::size_t n) {
+  constexpr std::size_t kSamples = 4096;
+  const double girth = section.girth();
+  std::vector<double> s(kSamples + 1), length(kSamples + 1, 0.0);
+  const auto speed = [&](double at) {
+    if (at <= section.side()) return 1.0;
+    if (at <= section.side() + section.bilge()) {
+      const double t = (at - section.side()) / section.radius;
+      return std::sqrt(f * f * std::sin(t) * std::sin(t) + std::cos(t) * std::cos(t));
+    }
+    return f;
+  };
+  for (std::size_t m = 0; m <= kSamples; ++m) {
+    s[m] = girth * static_cast<double>(m) / kSamples;
+    if (m > 0) length[m] = length[m - 1] + 0.5 * (speed(s[m - 1]) + speed(s[m])) * (s[m] - s[m - 1]);
+  }
+  std::vector<double> points(n + 1);
+  std::size_t m = 0;
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double target = length.back() * static_cast<double>(k) / static_cast<double>(n);
+    while (m + 1 < kSamples && length[m + 1] < target) ++m;
+    const double piece = length[m + 1] - length[m];
+    const double fraction = piece > 0.0 ? std::clamp((target - length[m]) / piece, 0.0, 1.0) : 0.0;
+    points[k] = s[m] + fraction * (s[m + 1] - s[m]);
+  }
+  points.back() = girth;
+  return points;
+}
+
 // Waterline factor f(x) in [0, 1].
 double waterline_factor(const TankerOptions& o, double p_bow, double x) {
   const double half = 0.5 * o.length;
@@ -141,8 +176,10 @@ Mesh generate_tanker(const TankerOptions& options) {
       },
       "panels");
   const std::size_t nx = stations_for(ns);
-  const std::vector<double> stations = detail::spacing(nx, kStationClustering);
-  const std::vector<double> girths = detail::spacing(ns, kGirthClustering);
+  const std::vector<double> stations =
+      detail::spacing(nx, options.even_panels ? 0.0 : kStationClustering);
+  std::vector<double> girths = detail::spacing(ns, kGirthClustering);
+  for (double& fraction : girths) fraction *= girth;
 
   MeshBuilder builder(kMergeRelative * l);
   // grid[k][i]: u = along the girth (down, then inward), v = aft; (-z) x (-x) = +y on the side.
@@ -151,8 +188,9 @@ Mesh generate_tanker(const TankerOptions& options) {
     const double x = 0.5 * l - l * stations[i];  // bow (i = 0) to stern
     const bool stem = i == 0 || i == nx;
     const double f = stem ? 0.0 : waterline_factor(options, p_bow, x);
+    if (options.even_panels) girths = equal_girth_points(section, f, ns);
     for (std::size_t k = 0; k <= ns; ++k) {
-      auto [y, z] = section.at(girth * girths[k]);
+      auto [y, z] = section.at(girths[k]);
       if (k == 0) z = 0.0;
       if (k == ns) y = 0.0;
       grid[k][i] = builder.vertex(Vec3(x, f * y, z));
@@ -168,10 +206,11 @@ Mesh generate_tanker(const TankerOptions& options) {
                         options.half);
 }
 
-EssoOsakaModel esso_osaka(std::size_t panels, bool half) {
+EssoOsakaModel esso_osaka(std::size_t panels, bool half, bool even_panels) {
   EssoOsakaModel model;
   model.hull.panels = panels;
   model.hull.half = half;
+  model.hull.even_panels = even_panels;
   HydrostaticsOptions fresh;
   fresh.rho = model.rho;
   const double target_volume = kEssoOsakaMass / model.rho;

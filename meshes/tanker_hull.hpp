@@ -37,6 +37,14 @@ struct TankerOptions {
   double stern_fullness = 1.0;       // p_stern / p_bow (> 1: fuller run)
   std::size_t panels = 2000;         // full-body target (within 2 %)
   bool half = false;                 // only y >= 0, Symmetry.y_plane
+  // Panels of even size (for fine meshes that must resolve short waves): stations equally spaced
+  // and each station's girth split into equal lengths of ITS OWN section, so that the panels of
+  // the entrance and the run keep their width where the section narrows toward the knife-edge
+  // stems (bounded aspect ratio, no triangles). Off (the default, and the meshes of the seed's
+  // tables): stations clustered toward the stems and girth points at equal fractions of the
+  // MIDSHIP section's girth, clustered toward the waterline and the centreline, which squeezes
+  // the bottom panels next to the stems (aspect ratio up to about 40 at 25,000 panels).
+  bool even_panels = false;
   // Throws InputError naming the field; also when Cb cannot be reached with these lengths
   // (Cb must lie between Cm (1 - bow_length - stern_length) and Cm).
   void validate() const;
@@ -70,7 +78,7 @@ inline constexpr double kEssoOsakaMass = 214.15;     // kg, the paper's total mo
 inline constexpr double kEssoOsakaKG = 0.127;        // m above the keel (assumption, see above)
 
 // `panels` is the full-body count (1000, 2000, 4000, 6748 as in the paper's Figure 8, or any
-// other); `half` returns the half y >= 0.
-EssoOsakaModel esso_osaka(std::size_t panels = 6748, bool half = false);
+// other); `half` returns the half y >= 0; `even_panels` as TankerOptions::even_panels.
+EssoOsakaModel esso_osaka(std::size_t panels = 6748, bool half = false, bool even_panels = false);
 
 }  // namespace hydrobem::meshes

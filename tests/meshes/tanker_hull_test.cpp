@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "meshes/hydrostatics.hpp"
+#include "meshes/mesh_quality.hpp"
 #include "meshes/mesh_topology.hpp"
 #include "meshes/waterline.hpp"
 
@@ -94,6 +96,34 @@ TEST(EssoOsaka, DisplacesTheModelsMassInFreshWaterAtItsSolvedDraft) {
     EXPECT_NEAR(model.mass.cog.x(), h.center_of_buoyancy.x(), 1e-12);
     EXPECT_NEAR(h.restoring(3, 5), 0.0, 1e-9 * h.restoring(2, 2));
   }
+}
+
+// Even panels: the default grid squeezes the bottom panels next to the knife-edge stems (aspect
+// ratio 29.7 at 6748 panels, 57.7 at 25,000); splitting each station's own girth keeps them
+// within 6, without triangles, at the same count and displacement.
+TEST(EssoOsaka, EvenPanelsKeepABoundedAspectRatioAtTheStems) {
+  const EssoOsakaModel clustered = esso_osaka(6748, true);
+  EXPECT_GT(assess_quality(clustered.mesh).worst_aspect_ratio, 20.0);
+  const EssoOsakaModel even = esso_osaka(6748, true, true);
+  EXPECT_TRUE(even.hull.even_panels);
+  EXPECT_EQ(even.mesh.panel_count(), clustered.mesh.panel_count());
+  const QualityReport quality = assess_quality(even.mesh);
+  EXPECT_LT(quality.worst_aspect_ratio, 6.0);
+  EXPECT_EQ(quality.high_aspect_panels, 0u);
+  EXPECT_EQ(quality.triangles, 0u);
+  EXPECT_EQ(EdgeTable(even.mesh).inconsistent_edges(), 0u);
+  HydrostaticsOptions fresh;
+  fresh.rho = even.rho;
+  EXPECT_NEAR(even.rho * compute_hydrostatics(even.mesh, fresh).volume, 214.15, 1e-6 * 214.15);
+  // Equal girth pieces amidships: the panels' longest edges vary little (the clustered grid's
+  // stations near the stems are several times shorter than amidships).
+  double shortest = 1e9, longest = 0.0;
+  for (const PanelGeometry& g : panel_geometry(even.mesh)) {
+    if (std::abs(g.centroid.x()) > 0.8) continue;  // the parallel middle body, |x| <= 0.8 m
+    shortest = std::min(shortest, std::sqrt(g.area));
+    longest = std::max(longest, std::sqrt(g.area));
+  }
+  EXPECT_LT(longest / shortest, 1.2);
 }
 
 }  // namespace
