@@ -20,7 +20,8 @@ std::vector<std::vector<Eigen::Index>> near_field_pattern(const BoundarySurface&
     std::vector<Eigen::Index>& near = rows[static_cast<std::size_t>(j)];
     for (Eigen::Index i = 0; i < n; ++i) {
       const double reach = factor * (size(i) + size(j));
-      if (i == j || (point(i) - point(j)).squaredNorm() < reach * reach) near.push_back(i);
+      const bool both_lid = i >= nb && j >= nb;
+      if (i == j || both_lid || (point(i) - point(j)).squaredNorm() < reach * reach) near.push_back(i);
     }
   }
   return rows;

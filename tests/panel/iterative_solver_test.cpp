@@ -6,11 +6,13 @@
 // frequency whose systems do not converge is a failed frequency of the sweep, with the reason.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <string>
 
 #include "meshes/gdf_io.hpp"
 #include "meshes/generators.hpp"
 #include "meshes/mesh_operations.hpp"
+#include "meshes/tanker_hull.hpp"
 #include "panel/frequency_sweep.hpp"
 #include "tests/panel/iterative_agreement.hpp"
 
@@ -101,6 +103,30 @@ TEST(IterativeSolver, EqualsTheDenseLuOnHulmesHemisphereAndInTheLimits) {
     const Eigen::MatrixXd solved = limit_added_mass(surface, limit, iterative);
     EXPECT_LT((solved - direct).cwiseAbs().maxCoeff() / direct.cwiseAbs().maxCoeff(), kAgreement);
   }
+}
+
+// Short waves over a long lid: the 1000-panel Esso Osaka hull (port half, lid of 89 panels) in
+// the tank's 0.82 m of water at 2.6 Hz (K = 27.2 /m, K h = 22, K L = 94). The lid rows' wave
+// kernel oscillates over the whole lid, and GMRES took 140 and 96 steps per class to 1e-8 while
+// the preconditioner held only the lid's near pairs; with the whole lid block
+// (panel/near_field_pattern.hpp) 46 and 50. The bound of 70 steps fails with the old pattern.
+TEST(IterativeSolver, ConvergesOnTheHullAtHighKhWithTheWholeLidInThePreconditioner) {
+  SolverOptions options;
+  options.g = 9.81;
+  options.rho = 1000.0;
+  options.depth = 0.82;
+  options.method = SolveMethod::Direct;
+  const BoundarySurface surface = build_boundary_surface(meshes::esso_osaka(1000, true).mesh, options);
+  ASSERT_GT(surface.lid.count(), 50u);
+  const double omega = 2.0 * std::numbers::pi * 2.6;
+  const std::vector<double> headings = {240.0, 250.0, 260.0};
+  const FrequencyResult direct = solve_frequency(surface, omega, headings, options);
+  SolverOptions iterative = options;
+  iterative.method = SolveMethod::Iterative;
+  const FrequencyResult solved = solve_frequency(surface, omega, headings, iterative);
+  expect_equal_results(solved, direct, "Esso Osaka at 2.6 Hz, K h = 22");
+  ASSERT_EQ(solved.solver.iterations.size(), 2u);
+  for (int it : solved.solver.iterations) EXPECT_LE(it, 70);
 }
 
 TEST(IterativeSolver, ReportsItsOperatorAndASweepStartsEachFrequencyFromTheOneBefore) {

@@ -52,7 +52,7 @@ TEST(NearFieldPreconditioner, ASingularMatrixIsANumericalError) {
   EXPECT_THROW(NearFieldPreconditioner{m}, NumericalError);
 }
 
-TEST(NearFieldPattern, KeepsTheDiagonalIsSymmetricAndGrowsWithTheFactor) {
+TEST(NearFieldPattern, KeepsTheDiagonalAndTheWholeLidIsSymmetricAndGrowsWithTheFactor) {
   meshes::HemisphereOptions o;
   o.panels = 1000;
   o.half = true;
@@ -60,9 +60,19 @@ TEST(NearFieldPattern, KeepsTheDiagonalIsSymmetricAndGrowsWithTheFactor) {
   const BoundarySurface surface = build_boundary_surface(meshes::generate_hemisphere(o), options);
   ASSERT_GT(surface.lid.count(), 0u);
   const auto n = static_cast<Eigen::Index>(surface.unknowns());
+  const auto nb = static_cast<Eigen::Index>(surface.body.count());
+  std::vector<Eigen::Index> lid_rows;
+  for (Eigen::Index i = nb; i < n; ++i) lid_rows.push_back(i);
+  // Factor 0: a body column keeps its diagonal, a lid column every lid row.
   const auto diagonal = near_field_pattern(surface, 0.0);
   for (Eigen::Index j = 0; j < n; ++j) {
-    ASSERT_EQ(diagonal[static_cast<std::size_t>(j)], std::vector<Eigen::Index>{j});
+    ASSERT_EQ(diagonal[static_cast<std::size_t>(j)], j < nb ? std::vector<Eigen::Index>{j} : lid_rows);
+  }
+  // Without the lid (the limits' systems) only the body panels, the diagonal at factor 0.
+  const auto body_only = near_field_pattern(surface, 0.0, false);
+  ASSERT_EQ(body_only.size(), static_cast<std::size_t>(nb));
+  for (Eigen::Index j = 0; j < nb; ++j) {
+    ASSERT_EQ(body_only[static_cast<std::size_t>(j)], std::vector<Eigen::Index>{j});
   }
   const auto near = near_field_pattern(surface, 1.0);
   const auto wider = near_field_pattern(surface, 2.0);
