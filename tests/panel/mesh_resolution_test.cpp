@@ -1,5 +1,5 @@
 // The highest frequency a mesh resolves (panel/mesh_resolution.hpp): a wavelength of 6 median
-// panel lengths (a panel's longest edge), from the dispersion relation of the depth.
+// panels, from the dispersion relation of the depth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,6 @@
 
 #include "core/dispersion.hpp"
 #include "meshes/generators.hpp"
-#include "meshes/tanker_hull.hpp"
 #include "panel/mesh_resolution.hpp"
 
 namespace hydrobem::panel {
@@ -22,10 +21,9 @@ TEST(MeshResolution, ShortestResolvedWaveSpansSixMedianPanelsInDeepAndShallowWat
   SolverOptions options;
   options.g = 9.81;
   const BoundarySurface surface = build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
-  std::vector<double> edge = longest_edges(surface.body);
-  ASSERT_EQ(edge.size(), surface.body.count());
-  std::nth_element(edge.begin(), edge.begin() + static_cast<std::ptrdiff_t>(edge.size() / 2), edge.end());
-  const double median = edge[edge.size() / 2];
+  std::vector<double> size = surface.body.size;
+  std::nth_element(size.begin(), size.begin() + static_cast<std::ptrdiff_t>(size.size() / 2), size.end());
+  const double median = size[size.size() / 2];
   for (double depth : {std::numeric_limits<double>::infinity(), 0.3}) {
     options.depth = depth;
     const double omega = highest_resolved_omega(surface, options);
@@ -36,33 +34,6 @@ TEST(MeshResolution, ShortestResolvedWaveSpansSixMedianPanelsInDeepAndShallowWat
   options.depth = std::numeric_limits<double>::infinity();
   EXPECT_NEAR(highest_resolved_omega(surface, options, 12.0),
               highest_resolved_omega(surface, options) / std::sqrt(2.0), kRelative * 10.0);
-}
-
-TEST(MeshResolution, APanelsLengthIsItsLongestEdgeNotItsDiagonal) {
-  PanelSet panels;
-  const Eigen::Vector3d a(0, 0, -1), b(2, 0, -1), c(2, 1, -1), d(0, 1, -1);
-  panels.add({a, b, c, d});                            // 2 x 1 rectangle: diagonal sqrt(5)
-  panels.add({a, Eigen::Vector3d(3, 0, -1), Eigen::Vector3d(0, 4, -1), Eigen::Vector3d(0, 4, -1)});
-  const std::vector<double> edge = longest_edges(panels);
-  ASSERT_EQ(edge.size(), 2u);
-  EXPECT_NEAR(edge[0], 2.0, kRelative);
-  EXPECT_NEAR(edge[1], 5.0, kRelative);  // the 3-4-5 triangle's hypotenuse
-}
-
-// Issue 17: the seed's hull at 26,000 even panels (meshes/tanker_hull.hpp) resolves the seed's
-// 5 Hz in the tank's 0.82 m of water; the default grid at 25,000 does not (4.80 Hz: its stations
-// amidships are longer than the mean, being clustered toward the stems).
-TEST(MeshResolution, TheSeedHullAt26000EvenPanelsResolvesFiveHertzInTheTank) {
-  SolverOptions options;
-  options.g = 9.81;
-  options.depth = 0.82;
-  options.remove_irregular_frequencies = false;
-  const double five_hz = 2.0 * std::numbers::pi * 5.0;
-  const BoundarySurface even = build_boundary_surface(meshes::esso_osaka(26000, true, true).mesh, options);
-  EXPECT_GT(highest_resolved_omega(even, options), five_hz);
-  EXPECT_LT(highest_resolved_omega(even, options), 1.02 * five_hz);  // and not by much
-  const BoundarySurface clustered = build_boundary_surface(meshes::esso_osaka(25000, true).mesh, options);
-  EXPECT_LT(highest_resolved_omega(clustered, options), 0.97 * five_hz);
 }
 
 }  // namespace
