@@ -112,7 +112,7 @@ constexpr std::string_view kDimensionKeys[] = {"radius",       "draft",        "
 // keys the table may hold.
 void read_mesh(const TomlReader& r, const toml::table& t, const std::string& prefix,
                std::initializer_list<std::string_view> extra, MeshSpec& mesh) {
-  std::vector<std::string_view> keys = {"file", "generator", "panels", "symmetry"};
+  std::vector<std::string_view> keys = {"file", "generator", "panels", "even_panels", "symmetry"};
   keys.insert(keys.end(), std::begin(kDimensionKeys), std::end(kDimensionKeys));
   keys.insert(keys.end(), extra.begin(), extra.end());
   r.only_keys(t, prefix, keys);
@@ -124,9 +124,19 @@ void read_mesh(const TomlReader& r, const toml::table& t, const std::string& pre
     for (const std::string_view key : kDimensionKeys) {
       if (t.get(key)) r.fail(*t.get(key), TomlReader::dotted(prefix, key), "applies to a generator only");
     }
-    if (t.get("panels")) r.fail(*t.get("panels"), TomlReader::dotted(prefix, "panels"), "applies to a generator only");
+    for (const char* key : {"panels", "even_panels"}) {
+      if (t.get(key)) r.fail(*t.get(key), TomlReader::dotted(prefix, key), "applies to a generator only");
+    }
   } else {
     if (const auto panels = r.count(t, prefix, "panels")) mesh.panels = *panels;
+    if (const auto even = r.boolean(t, prefix, "even_panels")) {
+      using Kind = meshes::GeneratorKind;
+      if (*mesh.generator != Kind::Tanker && *mesh.generator != Kind::EssoOsaka) {
+        r.fail(*t.get("even_panels"), TomlReader::dotted(prefix, "even_panels"),
+               "applies to the tanker and esso-osaka generators only");
+      }
+      mesh.even_panels = *even;
+    }
     for (const std::string_view key : kDimensionKeys) {
       if (const auto value = r.number(t, prefix, key)) {
         r.checked(*t.get(key), prefix, [&] { set_generator_dimension(mesh, key, *value); });

@@ -103,6 +103,7 @@ struct MeshSpec {
   std::optional<meshes::Mesh> given;          // a mesh built in code (python/), instead of a file
   std::optional<meshes::GeneratorKind> generator;
   std::size_t panels = 1000;                  // full-body target for a generator
+  bool even_panels = false;                   // tanker, esso-osaka: meshes::TankerOptions::even_panels
   GeneratorDimensions dimensions;
   meshes::TransformOptions transform;
   bool use_symmetry = true;

@@ -89,10 +89,11 @@ meshes::Mesh generate(const MeshSpec& m, std::optional<meshes::MassProperties>& 
       set_if(d.bow_length, &meshes::TankerOptions::bow_length, o);
       set_if(d.stern_length, &meshes::TankerOptions::stern_length, o);
       set_if(d.stern_fullness, &meshes::TankerOptions::stern_fullness, o);
+      o.even_panels = m.even_panels;
       return meshes::generate_tanker(o);
     }
     case Kind::EssoOsaka: {
-      meshes::EssoOsakaModel model = meshes::esso_osaka(m.panels, half);
+      meshes::EssoOsakaModel model = meshes::esso_osaka(m.panels, half, m.even_panels);
       preset_mass = model.mass;
       return std::move(model.mesh);
     }

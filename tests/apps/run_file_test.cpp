@@ -64,6 +64,8 @@ const BadRunFile kBadRunFiles[] = {
     {"WrongType", 4, "panels = \"many\"", 4, "mesh.panels", "must be a number, not a string"},
     {"UnknownGenerator", 3, "generator = \"submarine\"", 3, "mesh.generator", "submarine"},
     {"DimensionOfAnotherGenerator", 4, "length = 3.0", 4, "mesh.length", "not a dimension of the hemisphere"},
+    {"EvenPanelsOfAHemisphere", 4, "even_panels = true", 4, "mesh.even_panels",
+     "applies to the tanker and esso-osaka generators only"},
     {"NegativeMass", 11, "values = [0.0]\n[mass]\nmass = -5.0", 13, "mass.mass", "must be > 0 kg"},
     {"CentreOfGravityOfTwoNumbers", 11, "values = [0.0]\n[mass]\ncog = [0.0, 1.0]", 13, "mass.cog",
      "must have 3 numbers, not 2"},

@@ -8,6 +8,7 @@
 
 #include "core/dispersion.hpp"
 #include "meshes/generators.hpp"
+#include "meshes/tanker_hull.hpp"
 #include "panel/mesh_resolution.hpp"
 
 namespace hydrobem::panel {
@@ -34,6 +35,23 @@ TEST(MeshResolution, ShortestResolvedWaveSpansSixMedianPanelsInDeepAndShallowWat
   options.depth = std::numeric_limits<double>::infinity();
   EXPECT_NEAR(highest_resolved_omega(surface, options, 12.0),
               highest_resolved_omega(surface, options) / std::sqrt(2.0), kRelative * 10.0);
+}
+
+// Issue 17: the seed's hull at 52,000 even panels (meshes/tanker_hull.hpp,
+// cases/esso-osaka/wake-headings-5hz.toml) resolves the seed's 5 Hz in the tank's 0.82 m of
+// water; 50,000 of the default grid's do not (4.94 Hz: its stations amidships are longer than
+// the mean, being clustered toward the stems).
+TEST(MeshResolution, TheSeedHullAt52000EvenPanelsResolvesFiveHertzInTheTank) {
+  SolverOptions options;
+  options.g = 9.81;
+  options.depth = 0.82;
+  options.remove_irregular_frequencies = false;
+  const double five_hz = 2.0 * std::numbers::pi * 5.0;
+  const BoundarySurface even = build_boundary_surface(meshes::esso_osaka(52000, true, true).mesh, options);
+  EXPECT_GT(highest_resolved_omega(even, options), five_hz);
+  EXPECT_LT(highest_resolved_omega(even, options), 1.02 * five_hz);  // and not by much
+  const BoundarySurface clustered = build_boundary_surface(meshes::esso_osaka(50000, true).mesh, options);
+  EXPECT_LT(highest_resolved_omega(clustered, options), 0.995 * five_hz);
 }
 
 }  // namespace
