@@ -4,6 +4,8 @@
 #
 #   bash scripts/seed-experiment.sh                 # steps 1-4
 #   bash scripts/seed-experiment.sh --convergence   # and step 5, the seed's Figure 8
+#   bash scripts/seed-experiment.sh --tables-5hz    # step 1 on the 26,000-panel mesh resolved to
+#                                                   # 5 Hz (wake-headings-5hz.toml; hours of CPU)
 #
 # Runtimes on this 2-core machine (13 Dec 2026): step 1, the 6748-panel tables, 26 min wall and
 # about 23 min of CPU under a load of 4-7 (an hour or more under a load of 15); steps 2-4 with the
@@ -12,8 +14,11 @@
 # a load of 15-20.
 #
 # 1. tables over the wake's headings  hydrobem solve cases/esso-osaka/wake-headings.toml
-#                                     (6748 panels; skipped when results/esso_osaka_wake.1 is newer
-#                                     than the file)
+#                                     (6748 panels, or wake-headings-5hz.toml with --tables-5hz:
+#                                     both write results/esso_osaka_wake.*; skipped when
+#                                     results/esso_osaka_wake.1 is newer than the run file and
+#                                     results/esso_osaka_wake.from names it, or is absent for
+#                                     wake-headings.toml)
 # 2. the Aurora's wake and suction    hydrobem wake cases/esso-osaka/passing-ship.toml
 # 3. the seed-like experiment         hydrobem synthesize cases/esso-osaka/seed-synthesis.toml
 #                                     T01-T10, gauge S1, six motions, 25 Hz, the directional truth
@@ -39,20 +44,26 @@ case_dir=cases/esso-osaka
 results=$case_dir/results
 analysis=$results/seed-analysis
 convergence=false
+tables_run=$case_dir/wake-headings.toml
 for arg in "$@"; do
   case $arg in
     --convergence) convergence=true ;;
-    *) echo "usage: $0 [--convergence]" >&2; exit 2 ;;
+    --tables-5hz) tables_run=$case_dir/wake-headings-5hz.toml ;;
+    *) echo "usage: $0 [--convergence] [--tables-5hz]" >&2; exit 2 ;;
   esac
 done
 [[ -x $hydrobem ]] || { echo "error: $hydrobem not found: run scripts/build.sh first" >&2; exit 1; }
 step() { echo "== $(date +%T) $*"; }
 
-if [[ ! $results/esso_osaka_wake.1 -nt $case_dir/wake-headings.toml ]]; then
-  step "1/5 tables at 180-270 deg (hydrobem solve $case_dir/wake-headings.toml)"
-  "$hydrobem" solve $case_dir/wake-headings.toml --quiet
+# The tables are the chosen run file's when they are newer than it and were made from it (tables
+# without a .from file were made from wake-headings.toml).
+made_from=$(cat $results/esso_osaka_wake.from 2> /dev/null || echo $case_dir/wake-headings.toml)
+if [[ $results/esso_osaka_wake.1 -nt $tables_run && $made_from == "$tables_run" ]]; then
+  step "1/5 tables at 180-270 deg: $results/esso_osaka_wake.* (from $tables_run) are up to date"
 else
-  step "1/5 tables at 180-270 deg: $results/esso_osaka_wake.* are up to date"
+  step "1/5 tables at 180-270 deg (hydrobem solve $tables_run)"
+  "$hydrobem" solve $tables_run --quiet
+  echo "$tables_run" > $results/esso_osaka_wake.from
 fi
 
 step "2/5 the Aurora's wake and suction (hydrobem wake $case_dir/passing-ship.toml)"
