@@ -43,7 +43,9 @@ struct TankerOptions {
   // stems (bounded aspect ratio, no triangles). Off (the default, and the meshes of the seed's
   // tables): stations clustered toward the stems and girth points at equal fractions of the
   // MIDSHIP section's girth, clustered toward the waterline and the centreline, which squeezes
-  // the bottom panels next to the stems (aspect ratio up to about 40 at 25,000 panels).
+  // the bottom panels next to the stems (aspect ratio up to 58 at 25,000 panels). Even panels
+  // trade that for some warp at the stems (up to 0.36 of the panel size at 26,000 panels), where
+  // each station's equal girth points slide across the bilge, nearly a corner there.
   bool even_panels = false;
   // Throws InputError naming the field; also when Cb cannot be reached with these lengths
   // (Cb must lie between Cm (1 - bow_length - stern_length) and Cm).
