@@ -31,11 +31,24 @@ using ComplexBuffer = std::unique_ptr<fftw_complex[], FftwDeleter<fftw_complex>>
 RealBuffer real_buffer(Eigen::Index length) { return RealBuffer(fftw_alloc_real(static_cast<std::size_t>(length))); }
 ComplexBuffer complex_buffer(Eigen::Index bins) { return ComplexBuffer(fftw_alloc_complex(static_cast<std::size_t>(bins))); }
 
+// The cache destroys its plans when the program ends (a plain static map would free its nodes
+// and lose the plans: LeakSanitizer's finding in the sanitized suite).
+struct PlanCache {
+  std::mutex mutex;
+  std::map<std::pair<Eigen::Index, Direction>, fftw_plan> plans;
+  PlanCache() = default;
+  PlanCache(const PlanCache&) = delete;
+  PlanCache& operator=(const PlanCache&) = delete;
+  ~PlanCache() {
+    for (const auto& entry : plans)
+      if (entry.second) fftw_destroy_plan(entry.second);
+  }
+};
+
 fftw_plan cached_plan(Eigen::Index length, Direction direction) {
-  static std::mutex mutex;
-  static std::map<std::pair<Eigen::Index, Direction>, fftw_plan> plans;
-  const std::lock_guard<std::mutex> lock(mutex);
-  fftw_plan& plan = plans[{length, direction}];
+  static PlanCache cache;
+  const std::lock_guard<std::mutex> lock(cache.mutex);
+  fftw_plan& plan = cache.plans[{length, direction}];
   if (!plan) {
     RealBuffer real = real_buffer(length);
     ComplexBuffer spectrum = complex_buffer(length / 2 + 1);
