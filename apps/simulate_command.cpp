@@ -40,8 +40,8 @@ void run_simulate(const SimulateArguments& args) {
   }
   if (args.quiet) return;
   const bool drift = run.drift.values.cols() > 0;
-  const timedomain::Vector6d mean_drift = timedomain::mean_drift_force(run);
-  const timedomain::Vector6d largest = timedomain::largest_motion(run.result);
+  const Eigen::VectorXd mean_drift = timedomain::mean_drift_force(run);
+  const Eigen::VectorXd largest = timedomain::largest_motion(run.result);
   const auto& radiation = run.fit;
   std::cout << "simulated " << sim.stepper.duration << " s in " << run.result.steps << " steps of " << sim.stepper.time_step
             << " s (stable up to " << run.result.stability.largest_stable_step << " s) in " << seconds << " s\n"
@@ -49,13 +49,13 @@ void run_simulate(const SimulateArguments& args) {
             << (run.fit.empty() ? std::string() : ", state-space fit: " + radiation.brief_report()) << "\n"
             << "radiation model: " << run.radiation.reason << "\n"
             << "Kramers-Kronig error per mode:";
-  for (int i = 0; i < 6; ++i) std::cout << ' ' << run.memory.kramers_kronig_error[i];
+  for (Eigen::Index i = 0; i < run.memory.kramers_kronig_error.size(); ++i) std::cout << ' ' << run.memory.kramers_kronig_error[i];
   if (drift) {
     std::cout << "\ndrift force, time mean over the run (N, N m), " << timedomain::to_string(sim.drift->slow_drift) << ":";
-    for (int i = 0; i < 6; ++i) std::cout << ' ' << mean_drift[i];
+    for (Eigen::Index i = 0; i < mean_drift.size(); ++i) std::cout << ' ' << mean_drift[i];
   }
   std::cout << "\nlargest |x| (m, rad):";
-  for (int i = 0; i < 6; ++i) std::cout << ' ' << largest[i];
+  for (Eigen::Index i = 0; i < largest.size(); ++i) std::cout << ' ' << largest[i];
   std::cout << "\n";
   if (!sim.output.empty()) std::cout << "wrote " << sim.output.string() << "\n";
   for (const auto& path : plots) std::cout << "wrote " << path.string() << "\n";

@@ -1,6 +1,6 @@
 #pragma once
-// The time-domain equation of motion of one rigid body (Cummins 1962, "The impulse response
-// function and ship motions", Schiffstechnik 9, 101-109):
+// The time-domain equation of motion of one rigid body, or of several coupled through the water
+// (Cummins 1962, "The impulse response function and ship motions", Schiffstechnik 9, 101-109):
 //
 //   (M + A_inf) xddot + int_0^t K(t - tau) xdot(tau) dtau + C x = F_exc(t) + F_ext(x, xdot)
 //
@@ -10,6 +10,16 @@
 // the past velocities. The stability check below covers the state-space model; with the direct
 // convolution it covers the body without radiation memory (the kernel's passivity is reported).
 // Units SI; x = (surge, sway, heave in m; roll, pitch, yaw in rad) of the body origin.
+//
+// Several bodies (6 x NBODY modes, WAMIT's numbering: body b's modes 6b .. 6b + 5, each about its
+// own origin in its own axes; timedomain/mode_names.hpp): the same equation with M block-diagonal
+// (the bodies' own), A_inf, C and K(t) the table's full 6N x 6N (the memory couples every mode of
+// every body: a body's motion radiates waves that the others feel), the external forces of each
+// body on its own six modes and the linear connections between bodies (system_forces.hpp). The
+// modes of bodies held still are left out of the system (their velocity is zero, so their rows
+// and columns of A_inf and K do no work), as rao/equations_of_motion.hpp leaves them out.
+// The single body is compiled with fixed-size 6-vectors, the coupled system with dynamic ones
+// (bench/timedomain_bench.cpp: the single body's speed is that of the 6-mode stepper it was).
 //
 // Integrator: classical fixed-step Runge-Kutta of order 4 on the whole state (x, xdot, z). Before
 // any step the system linearised at the initial state (hydrostatics, springs, the mooring and
@@ -25,7 +35,7 @@
 // storage function by the Kalman-Yakubovich-Popov lemma; Anderson & Vongpanitlerd 1973, ch. 5),
 // the energy 1/2 v'(M + A_inf)v + 1/2 x'Kx + the radiation storage never grows, so no eigenvalue
 // has Re(lambda) > 0 (an eigenvector of zero energy is static, lambda = 0). The dense eigenvalue
-// problem (2 x states + 12 unknowns) is then not needed for stability; the step is checked on the
+// problem (2 x states + 2 x modes unknowns) is then not needed for stability; the step is checked on the
 // eigenvalues of the body without radiation memory and on the radiation poles themselves, which
 // the coupling moves by about zeta B / (M + A_inf) (below 1 % of |p| for ship tables, inside the
 // stability margin). Otherwise (a non-symmetric restoring, a mooring displaced from rest, ...) the
@@ -46,25 +56,31 @@
 #include "timedomain/force_series.hpp"
 #include "timedomain/radiation_convolution.hpp"
 #include "timedomain/radiation_state_space.hpp"
+#include "timedomain/system_forces.hpp"
 
 namespace hydrobem::timedomain {
 
+// One body's six modes, or the modes of several bodies (header); every matrix modes x modes.
 struct BodyModel {
-  Matrix6d mass = Matrix6d::Zero();                 // M: rigid-body mass about the origin
-  Matrix6d added_mass_infinite = Matrix6d::Zero();  // A_inf
-  Matrix6d restoring = Matrix6d::Zero();            // C: hydrostatic (+ gravitational) restoring
+  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(6, 6);                 // M: rigid-body mass about the origin(s)
+  Eigen::MatrixXd added_mass_infinite = Eigen::MatrixXd::Zero(6, 6);  // A_inf
+  Eigen::MatrixXd restoring = Eigen::MatrixXd::Zero(6, 6);            // C: hydrostatic (+ gravitational) restoring
   RadiationStateSpace radiation;                    // empty = no radiation memory
   // The direct convolution of the table's K(t) (radiation_convolution.hpp), used instead of
   // `radiation` when not empty (then `radiation` must be empty); built for the run's time step.
   RadiationConvolution convolution;
+  // Each mode's name in messages ("mode 9 (body 2 heave)"); empty: mode_names.hpp's for modes().
+  std::vector<std::string> mode_names;
+  Eigen::Index modes() const { return mass.rows(); }  // 6 per body that moves
+  std::string mode_name(Eigen::Index mode) const;
 };
 
 struct StepperOptions {
   double duration = 100.0;     // s
   double time_step = 0.05;     // s
   int output_every = 1;        // keep every n-th step in the result
-  Vector6d initial_position = Vector6d::Zero();  // m, rad
-  Vector6d initial_velocity = Vector6d::Zero();  // m/s, rad/s
+  Eigen::VectorXd initial_position = Eigen::VectorXd::Zero(6);  // m, rad; one entry per mode of the body model
+  Eigen::VectorXd initial_velocity = Eigen::VectorXd::Zero(6);  // m/s, rad/s
   double stability_margin = 1.25;  // the step must be stable for eigenvalues this much larger
   double accuracy_limit = 0.5;     // warn when |lambda| dt of an oscillatory mode exceeds this
   // An eigenvalue of the linearised system with Re(lambda) duration > kUnstableGrowth (it grows by
@@ -90,15 +106,16 @@ inline constexpr double kConvolutionPassivityTolerance = 0.02;
 
 // The external forces linearised at a state (central differences): F ~ F0 - K dx - D dv.
 struct LinearisedForces {
-  Matrix6d stiffness = Matrix6d::Zero();
-  Matrix6d damping = Matrix6d::Zero();
+  Eigen::MatrixXd stiffness = Eigen::MatrixXd::Zero(6, 6);  // modes x modes
+  Eigen::MatrixXd damping = Eigen::MatrixXd::Zero(6, 6);
 };
-LinearisedForces linearise(const ExternalForces& external, const Vector6d& x, const Vector6d& v);
+LinearisedForces linearise(const SystemForces& external, const Eigen::VectorXd& x, const Eigen::VectorXd& v);
+LinearisedForces linearise(const ExternalForces& external, const Vector6d& x, const Vector6d& v);  // one body
 
 // An eigenvalue of the linearised system that grows over the run.
 struct UnstableMode {
   std::complex<double> eigenvalue;  // 1/s
-  Vector6d participation = Vector6d::Zero();  // share of each mode in its eigenvector (sum 1; rotations x radius of gyration)
+  Eigen::VectorXd participation;  // share of each mode in its eigenvector (sum 1; rotations x radius of gyration)
   std::string modes;   // "surge 80 %, pitch 20 %"
   std::string reason;  // the likely cause
   std::string describe() const;  // one sentence with all of the above
@@ -114,16 +131,18 @@ struct StabilityCheck {
 
 // The check described above; throws InputError("simulation.time_step", ...) when the step is
 // unstable, naming the eigenvalue and the largest stable step. Unstable modes are data here.
+StabilityCheck check_step(const BodyModel& body, const SystemForces& external, const StepperOptions& options);
 StabilityCheck check_step(const BodyModel& body, const ExternalForces& external, const StepperOptions& options);
 
-// The characteristic length of the body (m) used by max_translation = 0 (above); rho in kg/m^3.
+// The characteristic length of the body (m) used by max_translation = 0 (above), the largest of
+// the bodies' with several; rho in kg/m^3.
 double body_length(const BodyModel& body, double rho, double g);
 
 struct SimulationResult {
   std::vector<double> time;            // s
-  std::vector<Vector6d> position;      // m, rad
-  std::vector<Vector6d> velocity;      // m/s, rad/s
-  std::vector<std::string> channel_names;  // line tensions, fender forces (N)
+  std::vector<Eigen::VectorXd> position;  // m, rad; one entry per mode of the body model
+  std::vector<Eigen::VectorXd> velocity;  // m/s, rad/s
+  std::vector<std::string> channel_names;  // line tensions, fender forces (N), connection powers (W)
   Eigen::MatrixXd channels;            // samples x channels
   std::size_t steps = 0;
   StabilityCheck stability;
@@ -135,10 +154,15 @@ struct SimulationResult {
 // before any step when the linearised system is unstable (unless options.allow_unstable), and at
 // the first step whose motion exceeds the physical limits; `length` (m) is the body length those
 // limits use when max_translation = 0 (0: no translation limit).
+// The excitation has one row per mode of `body`; so have the initial state and `external`
+// (InputError otherwise).
+SimulationResult simulate(const BodyModel& body, const SystemForces& external, const ForceSeries* excitation,
+                          const StepperOptions& options, double length = 0.0);
 SimulationResult simulate(const BodyModel& body, const ExternalForces& external, const ForceSeries* excitation,
                           const StepperOptions& options, double length = 0.0);
 
-// Total mechanical energy of the linear part: 1/2 v'(M + A_inf)v + 1/2 x'(C + springs)x (J).
+// Total mechanical energy of the linear part: 1/2 v'(M + A_inf)v + 1/2 x'(C + springs + connections)x (J).
+double linear_energy(const BodyModel& body, const SystemForces& external, const Eigen::VectorXd& x, const Eigen::VectorXd& v);
 double linear_energy(const BodyModel& body, const ExternalForces& external, const Vector6d& x, const Vector6d& v);
 
 }  // namespace hydrobem::timedomain

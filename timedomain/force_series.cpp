@@ -10,13 +10,10 @@
 
 namespace hydrobem::timedomain {
 
-Vector6d ForceSeries::at(double t) const {
-  if (values.cols() == 0 || t < start || t > end()) return Vector6d::Zero();
-  const double position = (t - start) / step;
-  const auto k = std::min<Eigen::Index>(static_cast<Eigen::Index>(position), values.cols() - 1);
-  if (k + 1 >= values.cols()) return values.col(k);
-  const double s = position - static_cast<double>(k);
-  return (1.0 - s) * values.col(k) + s * values.col(k + 1);
+Eigen::VectorXd ForceSeries::at(double t) const {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(values.rows());
+  add_at(t, out);
+  return out;
 }
 
 UniformSamples read_uniform_csv(const std::filesystem::path& path, const std::vector<std::string>& columns) {
@@ -52,8 +49,10 @@ UniformSamples read_uniform_csv(const std::filesystem::path& path, const std::ve
   return samples;
 }
 
-ForceSeries read_force_series_csv(const std::filesystem::path& path) {
-  const UniformSamples samples = read_uniform_csv(path, {"F1", "F2", "F3", "F4", "F5", "F6"});
+ForceSeries read_force_series_csv(const std::filesystem::path& path, int modes) {
+  std::vector<std::string> columns;
+  for (int j = 1; j <= modes; ++j) columns.push_back("F" + std::to_string(j));
+  const UniformSamples samples = read_uniform_csv(path, columns);
   ForceSeries series;
   series.start = samples.start;
   series.step = samples.step;

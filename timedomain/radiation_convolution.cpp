@@ -13,12 +13,11 @@
 namespace hydrobem::timedomain {
 namespace {
 
-constexpr int kModes = 6;
 constexpr int kPassivityGrid = 1000;  // frequencies of the dense passivity check
 
 // diag(1 / sqrt(max_w |B_ii|)) over the table (0 for a mode without damping).
 Eigen::VectorXd inverse_scale(const RetardationFunctions& memory) {
-  Eigen::VectorXd beta = Eigen::VectorXd::Zero(kModes);
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(memory.modes);
   for (const Eigen::MatrixXd& b : memory.table_damping) beta = beta.cwiseMax(b.diagonal().cwiseAbs());
   return beta.unaryExpr([](double x) { return x > 0.0 ? 1.0 / std::sqrt(x) : 0.0; });
 }
@@ -26,7 +25,7 @@ Eigen::VectorXd inverse_scale(const RetardationFunctions& memory) {
 }  // namespace
 
 Eigen::MatrixXcd RadiationConvolution::transfer(double omega) const {
-  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(kModes, kModes);
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(modes, modes);
   for (Eigen::Index m = 0; m <= lags; ++m) {
     const double weight = m == 0 ? 0.5 * time_step : time_step;
     const std::complex<double> phase = std::polar(weight, -omega * time_step * static_cast<double>(m));
@@ -49,6 +48,7 @@ RadiationConvolution radiation_convolution(const RetardationFunctions& memory, d
   }
   RadiationConvolution model;
   model.time_step = time_step;
+  model.modes = memory.modes;
   model.pairs = memory.pairs;
   // Symmetrised (radiation_state_space.cpp says why).
   model.added_mass_infinite = 0.5 * (memory.added_mass_infinite + memory.added_mass_infinite.transpose());
@@ -63,7 +63,7 @@ RadiationConvolution radiation_convolution(const RetardationFunctions& memory, d
     // above the table B can lose the semi-definiteness of its last row (the FPSO's -0.05 at
     // 6.1 rad/s, where the table ends at 6.0). B(0) = 0 is.
     if (w <= 0.0) continue;
-    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(kModes, kModes);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(memory.modes, memory.modes);
     for (std::size_t p = 0; p < passive.pairs.size(); ++p) b(passive.pairs[p].row, passive.pairs[p].col) = passive.damping(k, static_cast<Eigen::Index>(p));
     const Eigen::MatrixXd symmetric = s.asDiagonal() * (0.5 * (b + b.transpose())) * s.asDiagonal();
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(symmetric);
@@ -104,7 +104,7 @@ RadiationConvolution radiation_convolution(const RetardationFunctions& memory, d
 }
 
 ConvolutionMemory::ConvolutionMemory(const RadiationConvolution& model)
-    : model_(model), history_(kModes, Eigen::VectorXd::Zero(2 * (model.lags + 1))) {
+    : model_(model), history_(static_cast<std::size_t>(model.modes), Eigen::VectorXd::Zero(2 * (model.lags + 1))) {
   for (const ModePair& p : model.pairs) rows_.push_back(p.row), cols_.push_back(p.col);
   for (int c = 0; c < 2; ++c)
     for (std::size_t p = 0; p < rows_.size(); ++p) {
@@ -114,23 +114,22 @@ ConvolutionMemory::ConvolutionMemory(const RadiationConvolution& model)
       for (Eigen::Index l = 0; l <= model.lags; ++l) k[l] = column[2 * l + c + 1];
       shifted_[c].push_back(std::move(k));
     }
-  for (auto& s : sum_) s.setZero();
+  velocity_ = Eigen::VectorXd::Zero(model.modes);
+  for (auto& s : sum_) s = Eigen::VectorXd::Zero(model.modes);
 }
 
-Eigen::Matrix<double, 6, 1> ConvolutionMemory::sample(Eigen::Index m, const Eigen::Matrix<double, 6, 1>& v) const {
-  Eigen::Matrix<double, 6, 1> out = Eigen::Matrix<double, 6, 1>::Zero();
+void ConvolutionMemory::add_sample(Eigen::Index m, double scale, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const {
   const double* k = model_.kernel.data();
   const Eigen::Index stride = model_.kernel.rows();  // column-major: K(m, p) at m + p * stride
-  for (std::size_t p = 0; p < rows_.size(); ++p) out[rows_[p]] += k[m + static_cast<Eigen::Index>(p) * stride] * v[cols_[p]];
-  return out;
+  for (std::size_t p = 0; p < rows_.size(); ++p) out[rows_[p]] += scale * k[m + static_cast<Eigen::Index>(p) * stride] * v[cols_[p]];
 }
 
-Eigen::Matrix<double, 6, 1> ConvolutionMemory::lag_sum(int offset) const {
+void ConvolutionMemory::lag_sum(int offset, Eigen::VectorXd& sum) const {
   // P_c(n) = sum_{l=1}^{min(n, lags)} w_l K((l + c) dt) xdot_{n-l}, w_n = 1/2 (the trapezoid's first node).
   const auto n = static_cast<Eigen::Index>(step_);
   const Eigen::Index last = std::min(n, model_.lags);
-  Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
-  if (last < 1) return sum;
+  sum.setZero();
+  if (last < 1) return;
   const std::vector<Eigen::VectorXd>& kernel = shifted_[offset - 1];
   for (std::size_t p = 0; p < rows_.size(); ++p) {
     // Entry l of k is K((2 l + offset) dt / 2); entry l of the window at head_ is xdot_{n-l}.
@@ -140,30 +139,31 @@ Eigen::Matrix<double, 6, 1> ConvolutionMemory::lag_sum(int offset) const {
     if (last == n) value -= 0.5 * k[last] * v[head_ + last];
     sum[rows_[p]] += value;
   }
-  return sum;
 }
 
-void ConvolutionMemory::begin_step(const Eigen::Matrix<double, 6, 1>& velocity) {
+void ConvolutionMemory::begin_step(const Eigen::Ref<const Eigen::VectorXd>& velocity) {
   ++step_;
   // P_0(n) = P_1(n - 1) + w K(dt) xdot_{n-1}, w = 1/2 when n - 1 = 0 (the first node).
-  if (step_ >= 1) sum_[0] = sum_[2] + (step_ == 1 ? 0.5 : 1.0) * sample(2, velocity_);
+  if (step_ >= 1) {
+    sum_[0] = sum_[2];
+    add_sample(2, step_ == 1 ? 0.5 : 1.0, velocity_, sum_[0]);
+  }
   const Eigen::Index length = model_.lags + 1;
   head_ = (head_ + length - 1) % length;
-  for (int j = 0; j < kModes; ++j) history_[static_cast<std::size_t>(j)][head_] = history_[static_cast<std::size_t>(j)][head_ + length] = velocity[j];
+  for (int j = 0; j < model_.modes; ++j) history_[static_cast<std::size_t>(j)][head_] = history_[static_cast<std::size_t>(j)][head_ + length] = velocity[j];
   velocity_ = velocity;
-  sum_[1] = lag_sum(1);
-  sum_[2] = lag_sum(2);
+  lag_sum(1, sum_[1]);
+  lag_sum(2, sum_[2]);
 }
 
-Eigen::Matrix<double, 6, 1> ConvolutionMemory::force(int half_steps, const Eigen::Matrix<double, 6, 1>& stage_velocity) const {
+void ConvolutionMemory::force(int half_steps, const Eigen::Ref<const Eigen::VectorXd>& stage_velocity, Eigen::Ref<Eigen::VectorXd> mu) const {
   HYDROBEM_VERIFY(half_steps >= 0 && half_steps <= 2 && step_ >= 0, "stage " << half_steps << " at step " << step_);
   const double dt = model_.time_step, c = 0.5 * half_steps;
-  const Eigen::Matrix<double, 6, 1>& v_n = velocity_;
-  const Eigen::Matrix<double, 6, 1> last = sample(half_steps, v_n);  // K(c dt) xdot_n
-  Eigen::Matrix<double, 6, 1> mu = dt * sum_[half_steps];
-  if (step_ >= 1) mu += 0.5 * dt * last;
-  if (half_steps > 0) mu += 0.5 * c * dt * (last + sample(0, stage_velocity));
-  return mu;
+  // mu = dt P_c + (dt / 2) K(c dt) xdot_n (n >= 1) + (c dt / 2) (K(c dt) xdot_n + K(0) xdot_stage).
+  mu = dt * sum_[half_steps];
+  const double last = (step_ >= 1 ? 0.5 * dt : 0.0) + 0.5 * c * dt;  // the weight of K(c dt) xdot_n
+  if (last > 0.0) add_sample(half_steps, last, velocity_, mu);
+  if (half_steps > 0) add_sample(0, 0.5 * c * dt, stage_velocity, mu);
 }
 
 }  // namespace hydrobem::timedomain
@@ -180,7 +180,7 @@ Eigen::MatrixXd fitted_added_mass_infinite(const RadiationConvolution& model, co
   // Frequencies whose period fits in the memory (retardation.hpp's Kramers-Kronig check): below
   // them the truncated K cannot rebuild A.
   const double resolved = 2.0 * std::numbers::pi / model.memory_duration;
-  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(kModes, kModes), total = sum;
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(model.modes, model.modes), total = sum;
   for (std::size_t k = 0; k < omega.size(); ++k) {
     if (omega[k] < resolved) continue;
     const Eigen::MatrixXd h = model.transfer(omega[k]).imag() / omega[k];

@@ -39,6 +39,7 @@ namespace hydrobem::timedomain {
 
 struct RadiationConvolution {
   double time_step = 0.0;  // s: the stepper's dt
+  int modes = 6;           // the memory's (6 per body)
   std::vector<ModePair> pairs;  // the coupled (i, j), as in the retardation functions
   // K_ij(m dt / 2), m = 0 .. 2 lags (rows), one column per pair; zero past the memory duration.
   Eigen::MatrixXd kernel;
@@ -51,8 +52,9 @@ struct RadiationConvolution {
   int projected_frequencies = 0;  // table frequencies whose B was not semi-definite (projected)
 
   bool empty() const { return pairs.empty(); }
-  // The discrete convolution's H(iw) = dt sum_m w_m K(m dt) e^{-i w m dt} (w_0 = 1/2), 6x6:
+  // The discrete convolution's H(iw) = dt sum_m w_m K(m dt) e^{-i w m dt} (w_0 = 1/2),
   // B_conv(w) = Re H, A_conv(w) = A_inf + Im H / w; what the stepper realises in steady state.
+  // modes x modes.
   Eigen::MatrixXcd transfer(double omega) const;
 };
 
@@ -80,13 +82,14 @@ class ConvolutionMemory {
  public:
   explicit ConvolutionMemory(const RadiationConvolution& model);
   // Starts step n (t_n = n dt) from its velocity xdot_n (the sums over k <= n - 1 are formed).
-  void begin_step(const Eigen::Matrix<double, 6, 1>& velocity);
-  // mu(t_n + c dt) for c = 0, 1/2 or 1 with the stage's velocity.
-  Eigen::Matrix<double, 6, 1> force(int half_steps, const Eigen::Matrix<double, 6, 1>& stage_velocity) const;
+  void begin_step(const Eigen::Ref<const Eigen::VectorXd>& velocity);
+  // mu(t_n + c dt) for c = 0, 1/2 or 1 with the stage's velocity, into `mu` (modes; no allocation).
+  void force(int half_steps, const Eigen::Ref<const Eigen::VectorXd>& stage_velocity, Eigen::Ref<Eigen::VectorXd> mu) const;
 
  private:
-  Eigen::Matrix<double, 6, 1> lag_sum(int offset) const;  // sum_{l >= 1} w_l K((2 l + offset) dt / 2) xdot_{n-l}
-  Eigen::Matrix<double, 6, 1> sample(Eigen::Index m, const Eigen::Matrix<double, 6, 1>& v) const;  // K(m dt / 2) v
+  void lag_sum(int offset, Eigen::VectorXd& sum) const;  // sum_{l >= 1} w_l K((2 l + offset) dt / 2) xdot_{n-l}
+  // out += scale K(m dt / 2) v
+  void add_sample(Eigen::Index m, double scale, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Ref<Eigen::VectorXd> out) const;
 
   const RadiationConvolution& model_;
   std::vector<int> rows_, cols_;
@@ -98,8 +101,8 @@ class ConvolutionMemory {
   std::vector<Eigen::VectorXd> history_;
   Eigen::Index head_ = 0;
   long long step_ = -1;  // n
-  Eigen::Matrix<double, 6, 1> velocity_ = Eigen::Matrix<double, 6, 1>::Zero();  // xdot_n
-  Eigen::Matrix<double, 6, 1> sum_[3];  // P_c(n), c = 0, 1/2, 1 (sum over k <= n - 1)
+  Eigen::VectorXd velocity_;  // xdot_n
+  Eigen::VectorXd sum_[3];    // P_c(n), c = 0, 1/2, 1 (sum over k <= n - 1)
 };
 
 }  // namespace hydrobem::timedomain

@@ -12,16 +12,15 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/error.hpp"
+#include "timedomain/mode_names.hpp"
 
 namespace hydrobem::timedomain {
 namespace {
 
-constexpr int kModes = 6;
 // A table frequency whose B is not positive semi-definite beyond this (smallest eigenvalue of
 // diag(1/sqrt(max|B_ii|)) B diag(...), the fit's warn_damping_error) is not physical (an
 // irregular frequency): no passive model follows it, and it is not compared.
 constexpr double kUnphysicalTable = 0.02;
-const std::array<const char*, kModes> kModeNames{"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 // xi = Z^-1 X, Z = C - w^2 (M + A) + i w (B + D) (e^{iwt}; rao/equations_of_motion.hpp).
 Eigen::MatrixXcd response(const FitBody& body, double w, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXcd& x) {
@@ -50,8 +49,9 @@ RadiationModelKind radiation_model_kind_from_string(const std::string& text) {
 std::string PredictedRaoError::describe() const {
   std::ostringstream text;
   if (amplitude_mode < 0) return "no response to compare";
-  text << "RAO within " << 100.0 * amplitude << " % (" << kModeNames[static_cast<std::size_t>(amplitude_mode)] << " at "
-       << amplitude_omega << " rad/s) and " << phase_deg << " deg (" << kModeNames[static_cast<std::size_t>(phase_mode)] << " at "
+  const auto name = [&](int m) { return m < static_cast<int>(mode_names.size()) ? mode_names[static_cast<std::size_t>(m)] : mode_name(m, modes); };
+  text << "RAO within " << 100.0 * amplitude << " % (" << name(amplitude_mode) << " at "
+       << amplitude_omega << " rad/s) and " << phase_deg << " deg (" << name(phase_mode) << " at "
        << phase_omega << " rad/s) of the table's";
   return text.str();
 }
@@ -65,6 +65,7 @@ PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const 
   const std::size_t n = omega.size();
   HYDROBEM_VERIFY(n == memory.table_damping.size(), n << " table frequencies vs " << memory.table_damping.size());
   const bool forced = body.excitation.size() == n;
+  const int kModes = memory.modes;
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(kModes);
   for (const Eigen::MatrixXd& b : memory.table_damping) beta = beta.cwiseMax(b.diagonal().cwiseAbs());
   const Eigen::VectorXd s = beta.unaryExpr([](double x) { return x > 0.0 ? 1.0 / std::sqrt(x) : 0.0; });
@@ -75,18 +76,20 @@ PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const 
     const double w = omega[k];
     const Eigen::MatrixXd b = s.asDiagonal() * (0.5 * (memory.table_damping[k] + memory.table_damping[k].transpose())) * s.asDiagonal();
     physical[k] = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(b, Eigen::EigenvaluesOnly).eigenvalues()[0] >= -kUnphysicalTable;
-    const Eigen::MatrixXcd x = forced ? Eigen::MatrixXcd(body.excitation[k].topRows(kModes)) : Eigen::MatrixXcd::Identity(kModes, kModes);
+    const Eigen::MatrixXcd x = forced ? body.excitation[k] : Eigen::MatrixXcd(Eigen::MatrixXcd::Identity(kModes, kModes));
     table[k] = response(body, w, memory.table_added_mass[k], memory.table_damping[k], x);
     const Eigen::MatrixXcd h = transfer(w);
     model[k] = response(body, w, added_mass_infinite + h.imag() / w, h.real(), x);
     peak = peak.cwiseMax(table[k].cwiseAbs().rowwise().maxCoeff());
   }
   PredictedRaoError error;
+  error.modes = kModes;
+  error.mode_names = body.mode_names;
   for (std::size_t k = 0; k < n; ++k)
     for (Eigen::Index h = 0; physical[k] && h < table[k].cols(); ++h)
       for (int m = 0; m < kModes; ++m) {
         const std::complex<double> expected = table[k](m, h);
-        if (!(std::abs(expected) >= kResponseFraction * peak[m]) || expected == 0.0) continue;
+        if (!(std::abs(expected) >= kResponseFraction * peak[m]) || expected == 0.0 || peak[m] < kNoiseResponse * peak.maxCoeff()) continue;
         const std::complex<double> ratio = model[k](m, h) / expected;
         const double amplitude = std::abs(std::abs(ratio) - 1.0), phase = std::abs(std::arg(ratio)) * 180.0 / std::numbers::pi;
         if (error.amplitude_mode < 0 || amplitude > error.amplitude)

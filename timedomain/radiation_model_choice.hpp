@@ -49,15 +49,17 @@ RadiationModelKind radiation_model_kind_from_string(const std::string& text);  /
 struct PredictedRaoError {
   double amplitude = 0.0;  // max |xi_model / xi - 1|
   double phase_deg = 0.0;  // max |arg(xi_model / xi)|
-  // Where each maximum is reached (mode 0..5, rad/s, heading index; -1 when nothing was compared).
+  // Where each maximum is reached (mode 0..modes-1, rad/s, heading index; -1 when nothing was compared).
   int amplitude_mode = -1, phase_mode = -1;
   double amplitude_omega = 0.0, phase_omega = 0.0;
   int amplitude_heading = -1, phase_heading = -1;
+  int modes = 6;                        // of the table, and their names (FitBody::mode_names;
+  std::vector<std::string> mode_names;  // empty: timedomain/mode_names.hpp's) in describe()
   bool accurate() const { return amplitude <= kRaoAmplitudeTolerance && phase_deg <= kRaoPhaseToleranceDeg; }
   std::string describe() const;  // "RAO within 0.4 % (heave at 0.5 rad/s) and 0.3 deg (roll at 0.6 rad/s)"
 };
 
-// The criterion above for a model given by its H(iw) (6x6) and A_inf.
+// The criterion above for a model given by its H(iw) (modes x modes) and A_inf.
 PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const FitBody& body,
                                       const std::function<Eigen::MatrixXcd(double)>& transfer,
                                       const Eigen::MatrixXd& added_mass_infinite);

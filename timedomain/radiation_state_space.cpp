@@ -14,7 +14,6 @@
 namespace hydrobem::timedomain {
 namespace {
 
-constexpr int kModes = 6;
 constexpr double kAdmmTolerance = 1e-6;   // primal and dual residuals, relative
 constexpr double kDroppedWeight = 1e-12;  // a term whose ||R_r|| is below this * the largest is dropped
 constexpr int kPassivityGrid = 2000;      // frequencies of the dense passivity check
@@ -24,12 +23,12 @@ void require(bool ok, const std::string& field, double value, const std::string&
 }
 
 // Modes coupled through the table's damping (the connected components of the pairs' graph).
-std::vector<std::vector<int>> coupled_groups(const std::vector<ModePair>& pairs) {
-  std::vector<int> group(kModes, -1);
-  std::vector<bool> active(kModes, false);
+std::vector<std::vector<int>> coupled_groups(const std::vector<ModePair>& pairs, int modes) {
+  std::vector<int> group(static_cast<std::size_t>(modes), -1);
+  std::vector<bool> active(static_cast<std::size_t>(modes), false);
   for (const ModePair& p : pairs) active[p.row] = active[p.col] = true;
   int count = 0;
-  for (int start = 0; start < kModes; ++start) {
+  for (int start = 0; start < modes; ++start) {
     if (!active[start] || group[start] >= 0) continue;
     std::vector<int> stack{start};
     group[start] = count;
@@ -43,7 +42,7 @@ std::vector<std::vector<int>> coupled_groups(const std::vector<ModePair>& pairs)
     ++count;
   }
   std::vector<std::vector<int>> groups(static_cast<std::size_t>(count));
-  for (int i = 0; i < kModes; ++i)
+  for (int i = 0; i < modes; ++i)
     if (group[i] >= 0) groups[static_cast<std::size_t>(group[i])].push_back(i);
   return groups;
 }
@@ -187,7 +186,7 @@ std::size_t RadiationStateSpace::size() const {
 }
 
 Eigen::MatrixXcd RadiationStateSpace::transfer(double omega) const {
-  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(kModes, kModes);
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(modes, modes);
   const std::complex<double> s(0.0, omega);
   for (const RadiationTerm& t : terms) {
     // (c / (s - p) + conj(c) / (s - conj(p))) / 2 = phi(s)
@@ -221,29 +220,30 @@ std::vector<Eigen::MatrixXd> fit_weights(const RetardationFunctions& memory, con
   if (n != memory.table_damping.size() || n != memory.table_added_mass.size())
     throw NumericalError("the radiation memory carries no table A(w), B(w) to weight (internal: " + std::to_string(n) + " vs " +
                          std::to_string(memory.table_damping.size()) + ")");
-  Eigen::VectorXd beta = Eigen::VectorXd::Zero(kModes);
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(memory.modes);
   for (const Eigen::MatrixXd& b : memory.table_damping) beta = beta.cwiseMax(b.diagonal().cwiseAbs());
   // The weights' sensitivities (header): e_kij^2, before the cap.
-  std::vector<Eigen::MatrixXd> sensitivity(n, Eigen::MatrixXd::Zero(kModes, kModes));
+  std::vector<Eigen::MatrixXd> sensitivity(n, Eigen::MatrixXd::Zero(memory.modes, memory.modes));
   if (body && body->excitation.size() == n) {
     const std::complex<double> i_unit(0.0, 1.0);
     std::vector<Eigen::MatrixXcd> inverse(n), response(n);
-    Eigen::VectorXd peak = Eigen::VectorXd::Zero(kModes);
+    Eigen::VectorXd peak = Eigen::VectorXd::Zero(memory.modes);
     for (std::size_t k = 0; k < n; ++k) {
       const double w = omega[k];
       const Eigen::MatrixXcd z = (body->stiffness - w * w * (body->mass + memory.table_added_mass[k])).cast<std::complex<double>>() +
                                  i_unit * w * (memory.table_damping[k] + body->damping).cast<std::complex<double>>();
       inverse[k] = z.inverse();
-      response[k] = inverse[k] * body->excitation[k].topRows(kModes);
+      response[k] = inverse[k] * body->excitation[k];
       peak = peak.cwiseMax(response[k].cwiseAbs().rowwise().maxCoeff());
     }
+    const double noise = kNoiseResponse * peak.maxCoeff();
     for (std::size_t k = 0; k < n; ++k)
       for (Eigen::Index h = 0; h < response[k].cols(); ++h)
-        for (int m = 0; m < kModes; ++m) {
+        for (int m = 0; m < memory.modes; ++m) {
           const double xi_m = std::abs(response[k](m, h));
-          if (!(xi_m >= 0.05 * peak[m]) || xi_m == 0.0) continue;
-          for (int i = 0; i < kModes; ++i)
-            for (int j = 0; j < kModes; ++j) {
+          if (!(xi_m >= 0.05 * peak[m]) || xi_m == 0.0 || peak[m] < noise) continue;
+          for (int i = 0; i < memory.modes; ++i)
+            for (int j = 0; j < memory.modes; ++j) {
               const double e = omega[k] * std::sqrt(beta[i] * beta[j]) *
                                (std::abs(inverse[k](m, i)) * std::abs(response[k](j, h)) +
                                 std::abs(inverse[k](m, j)) * std::abs(response[k](i, h))) / xi_m;
@@ -253,8 +253,8 @@ std::vector<Eigen::MatrixXd> fit_weights(const RetardationFunctions& memory, con
   } else if (body) {
     // s_ki = beta_i w / |Z_ii(w)|, the diagonal sensitivity, and e_kij^2 = s_ki s_kj.
     for (std::size_t k = 0; k < n; ++k) {
-      Eigen::VectorXd s(kModes);
-      for (int i = 0; i < kModes; ++i) {
+      Eigen::VectorXd s(memory.modes);
+      for (int i = 0; i < memory.modes; ++i) {
         const double w = omega[k];
         const std::complex<double> z(body->stiffness(i, i) - w * w * (body->mass(i, i) + memory.table_added_mass[k](i, i)),
                                      w * (memory.table_damping[k](i, i) + body->damping(i, i)));
@@ -272,7 +272,9 @@ RadiationStateSpace fit_radiation_state_space(const RetardationFunctions& memory
                                               const std::optional<FitBody>& body) {
   options.validate();
   RadiationStateSpace model;
-  model.groups = coupled_groups(memory.pairs);
+  model.modes = memory.modes;
+  model.added_mass_infinite = Eigen::MatrixXd::Zero(memory.modes, memory.modes);
+  model.groups = coupled_groups(memory.pairs, memory.modes);
   std::vector<double> omega;
   for (double w : memory.omega)
     if (w >= memory.table_omega_min && w <= memory.table_omega_max) omega.push_back(w);
@@ -282,7 +284,7 @@ RadiationStateSpace fit_radiation_state_space(const RetardationFunctions& memory
                          std::to_string(memory.table_damping.size()) + ")");
 
   // beta_i = max_w |B_ii|, the scale of mode i; the same for A.
-  Eigen::VectorXd beta = Eigen::VectorXd::Zero(kModes), alpha = beta;
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(memory.modes), alpha = beta;
   for (std::size_t k = 0; k < n; ++k) {
     beta = beta.cwiseMax(memory.table_damping[k].diagonal().cwiseAbs());
     alpha = alpha.cwiseMax(memory.table_added_mass[k].diagonal().cwiseAbs());
@@ -347,8 +349,8 @@ RadiationStateSpace fit_radiation_state_space(const RetardationFunctions& memory
   // Modes no group covers keep the table's (or Ogilvie's) A_inf, symmetrised: A_inf is symmetric
   // (Green's theorem; Newman 1977, Marine Hydrodynamics, sec. 4.17), the table's off-group entries
   // are its noise (~1e-8 of the diagonal), and a symmetric M + A_inf keeps the stepper's energy bound.
-  for (int i = 0; i < kModes; ++i)
-    for (int j = 0; j < kModes; ++j) {
+  for (int i = 0; i < memory.modes; ++i)
+    for (int j = 0; j < memory.modes; ++j) {
       const bool fitted = std::any_of(model.groups.begin(), model.groups.end(), [&](const std::vector<int>& m) {
         return std::find(m.begin(), m.end(), i) != m.end() && std::find(m.begin(), m.end(), j) != m.end();
       });
@@ -397,7 +399,7 @@ RadiationStateSpace fit_radiation_state_space(const RetardationFunctions& memory
       << model.table_passivity_margin << "), likely irregular frequencies or numerical noise: the passive model does not follow it there";
     model.warnings.push_back(w.str());
   }
-  for (int i = 0; i < kModes; ++i) {
+  for (int i = 0; i < memory.modes; ++i) {
     const double table_value = memory.added_mass_infinite(i, i);
     if (alpha[i] > 0.0 && std::abs(model.added_mass_infinite(i, i) - table_value) > options.warn_added_mass_error * alpha[i]) {
       std::ostringstream w;

@@ -65,18 +65,21 @@ struct StateSpaceOptions {
   void validate() const;  // throws InputError naming the field, its value and the rule
 };
 
-// The body the fit is weighted for (its natural frequencies); all 6x6 about the origin.
+// The body (or the coupled bodies) the fit is weighted for (its natural frequencies); all
+// modes x modes, each body's about its origin.
 struct FitBody {
   Eigen::MatrixXd mass;       // M
   Eigen::MatrixXd stiffness;  // C + springs + mooring stiffness at rest
   Eigen::MatrixXd damping;    // linear external damping
-  // The table's excitation X (6 x headings, N/m) at its frequencies; empty: weights from the
+  // The table's excitation X (modes x headings, N/m) at its frequencies; empty: weights from the
   // diagonal sensitivity alone. When given, the weight of entry ij at w_k is the first-order
   // sensitivity of the table's RAO (xi = Z^-1 X) to an error in H_ij, over the modes and headings
   // whose response is at least 5 % of that mode's largest:
   //   e_ij = max_{m, beta} w sqrt(beta_i beta_j) (|Z^-1_mi| |xi_j| + |Z^-1_mj| |xi_i|) / |xi_m|
   // (delta xi = -Z^-1 (i w delta H) xi), and W_kij = 1 + min(e_ij^2, kMaxSensitivity).
   std::vector<Eigen::MatrixXcd> excitation;
+  // Names of the modes in messages (radiation_model_choice.hpp); empty: mode_names.hpp's.
+  std::vector<std::string> mode_names;
 };
 
 struct PairFit {
@@ -88,7 +91,7 @@ struct PairFit {
 struct RadiationTerm {
   std::complex<double> pole;   // p (1/s), Re < 0 < Im
   std::complex<double> gain;   // c (1/s)
-  std::vector<int> modes;      // the group's modes (0..5)
+  std::vector<int> modes;      // the group's modes (0 .. 6 x bodies - 1)
   Eigen::MatrixXd weights;     // R (modes x modes), symmetric positive semi-definite, kg/s (...)
 
   // R = sum_c strength_c u_c u_c^T over its eigenvalues with |strength| > kRankTolerance x the
@@ -103,8 +106,9 @@ struct RadiationTerm {
 inline constexpr double kRankTolerance = 1e-9;
 
 struct RadiationStateSpace {
+  int modes = 6;  // the memory's (6 per body)
   std::vector<RadiationTerm> terms;
-  Eigen::MatrixXd added_mass_infinite = Eigen::MatrixXd::Zero(6, 6);  // 6x6, the fitted A_inf
+  Eigen::MatrixXd added_mass_infinite = Eigen::MatrixXd::Zero(6, 6);  // modes x modes, the fitted A_inf
   std::vector<std::vector<int>> groups;  // the coupled groups of modes
   std::vector<PairFit> fits;
   double worst_damping_error = 0.0;
@@ -119,7 +123,7 @@ struct RadiationStateSpace {
   // Complex states (2 real each): the ranks of the terms' weights.
   std::size_t size() const;
   bool empty() const { return terms.empty(); }
-  // H(iw) = B_fit(w) + i w (A_fit(w) - A_inf), 6x6.
+  // H(iw) = B_fit(w) + i w (A_fit(w) - A_inf), modes x modes.
   Eigen::MatrixXcd transfer(double omega) const;
   // Largest |p| (1/s): bounds the explicit integrator's step.
   double fastest_pole() const;
@@ -131,6 +135,10 @@ struct RadiationStateSpace {
 // frequencies (all ones without a body): the sensitivity of the body's RAO to an error in H_ij.
 // The direct convolution's A_inf is fitted with the same weights (radiation_convolution.hpp).
 inline constexpr double kMaxSensitivity = 1e4;  // the fit's cap of e_ij^2 (header)
+// A mode whose largest response over the table is below this share of the largest of all modes
+// responds to numerical noise only (yaw of an axisymmetric body, ~1e-13 of heave in our tables):
+// it weights nothing here and is not compared by radiation_model_choice.hpp.
+inline constexpr double kNoiseResponse = 1e-6;
 std::vector<Eigen::MatrixXd> fit_weights(const RetardationFunctions& memory, const std::optional<FitBody>& body,
                                          double cap = kMaxSensitivity);
 

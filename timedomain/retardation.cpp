@@ -11,7 +11,6 @@
 namespace hydrobem::timedomain {
 namespace {
 
-constexpr int kModes = 6;
 constexpr double kTailRatio = 1.02;         // geometric step of the tail grid
 constexpr double kMaxProbeDuration = 600.0;  // s: longest memory searched automatically
 constexpr int kMinMemorySamples = 64;
@@ -91,7 +90,7 @@ std::vector<bool> find_spikes(const std::vector<Eigen::MatrixXd>& damping, const
                               double tolerance, std::vector<std::string>& warnings) {
   const std::size_t n = omega.size();
   std::vector<bool> flagged(n, false);
-  for (int i = 0; i < kModes; ++i) {
+  for (Eigen::Index i = 0; i < damping.front().rows(); ++i) {
     std::vector<double> diagonal(n);
     for (std::size_t k = 0; k < n; ++k) diagonal[k] = damping[k](i, i);
     double peak = 0.0;
@@ -174,7 +173,7 @@ Eigen::VectorXd RetardationFunctions::at(double t) const {
 }
 
 Eigen::MatrixXd RetardationFunctions::matrix_at(double t) const {
-  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(kModes, kModes);
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(modes, modes);
   const Eigen::VectorXd values = at(t);
   for (std::size_t p = 0; p < pairs.size(); ++p) k(pairs[p].row, pairs[p].col) = values[static_cast<Eigen::Index>(p)];
   return k;
@@ -184,8 +183,10 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
                                          const std::string& source) {
   options.validate();
   const std::size_t n = table.omega.size();
-  if (table.modes < kModes)
-    throw InputError(source, 0, "modes", "the stepper needs 6 rigid-body modes; the table has " +
+  // Rigid bodies only: six modes per body (several bodies in WAMIT's numbering, coupled).
+  const int modes = table.modes;
+  if (modes < 6 || modes % 6 != 0)
+    throw InputError(source, 0, "modes", "the stepper needs 6 rigid-body modes per body; the table has " +
                                              std::to_string(table.modes));
   if (n < 3) throw InputError(source, 0, "omega", "the table needs at least 3 frequencies to transform B(w); it has " + std::to_string(n));
   if (table.damping.size() != n || table.added_mass.size() != n)
@@ -197,10 +198,11 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
                                                std::to_string(table.omega[k]) + " rad/s");
 
   RetardationFunctions result;
+  result.modes = modes;
   std::vector<Eigen::MatrixXd> damping(n), added_mass(n);
   for (std::size_t k = 0; k < n; ++k) {
-    damping[k] = table.damping[k].topLeftCorner(kModes, kModes);
-    added_mass[k] = table.added_mass[k].topLeftCorner(kModes, kModes);
+    damping[k] = table.damping[k].topLeftCorner(modes, modes);
+    added_mass[k] = table.added_mass[k].topLeftCorner(modes, modes);
   }
   double largest = 0.0;
   for (const auto& b : damping) largest = std::max(largest, b.cwiseAbs().maxCoeff());
@@ -216,10 +218,10 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   // Pairs with damping; the grid 0, table, tail.
   // A coupling below kNegligibleCoupling of its diagonal, or any entry below kNegligibleDamping
   // of the largest, is numerical noise of the table (e.g. yaw of an axisymmetric body).
-  Eigen::MatrixXd peak = Eigen::MatrixXd::Zero(kModes, kModes);
+  Eigen::MatrixXd peak = Eigen::MatrixXd::Zero(modes, modes);
   for (const auto& b : damping) peak = peak.cwiseMax(b.cwiseAbs());
-  for (int i = 0; i < kModes; ++i)
-    for (int j = 0; j < kModes; ++j)
+  for (int i = 0; i < modes; ++i)
+    for (int j = 0; j < modes; ++j)
       if (peak(i, j) > kNegligibleCoupling * std::sqrt(peak(i, i) * peak(j, j)) && peak(i, j) > kNegligibleDamping * largest)
         result.pairs.push_back({i, j});
   // A coupling of a mode whose own damping is negligible is noise too: a semi-definite B with
@@ -267,7 +269,7 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   }
   result.tail_exponent = tail_exponents;
 
-  for (int i = 0; i < kModes; ++i) {
+  for (int i = 0; i < modes; ++i) {
     double peak = 0.0;
     for (const auto& b : damping) peak = std::max(peak, std::abs(b(i, i)));
     const bool active = std::any_of(result.pairs.begin(), result.pairs.end(), [i](ModePair p) { return p.row == i && p.col == i; });
@@ -297,7 +299,7 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
 
   Eigen::Index kept = probe_count;
   if (options.memory_duration == 0.0) {
-    std::vector<double> scale(kModes, 0.0);
+    std::vector<double> scale(modes, 0.0);
     for (std::size_t p = 0; p < pair_count; ++p)
       if (result.pairs[p].row == result.pairs[p].col)
         scale[result.pairs[p].row] = probe_samples.col(static_cast<Eigen::Index>(p)).cwiseAbs().maxCoeff();
@@ -325,7 +327,7 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   // Ogilvie (1964): A_inf = A(w) + (1/w) int_0^T K(t) sin(wt) dt, at every table frequency.
   std::vector<double> times(static_cast<std::size_t>(kept));
   for (Eigen::Index k = 0; k < kept; ++k) times[static_cast<std::size_t>(k)] = static_cast<double>(k) * result.sample_step;
-  std::vector<Eigen::MatrixXd> sine_part(n, Eigen::MatrixXd::Zero(kModes, kModes));
+  std::vector<Eigen::MatrixXd> sine_part(n, Eigen::MatrixXd::Zero(modes, modes));
   std::vector<double> weights;
   for (std::size_t k = 0; k < n; ++k) {
     linear_filon_weights(times, table.omega[k], Oscillation::Sine, weights);
@@ -335,7 +337,7 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
       sine_part[k](result.pairs[p].row, result.pairs[p].col) = integral[static_cast<Eigen::Index>(p)] / table.omega[k];
   }
   const std::size_t upper = n / 2;
-  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(kModes, kModes), sum2 = sum;
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(modes, modes), sum2 = sum;
   for (std::size_t k = upper; k < n; ++k) {
     const Eigen::MatrixXd estimate = added_mass[k] + sine_part[k];
     sum += estimate;
@@ -347,7 +349,7 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
       (sum2 / count - result.added_mass_infinite_ogilvie.cwiseProduct(result.added_mass_infinite_ogilvie)).cwiseMax(0.0).cwiseSqrt();
 
   if (options.infinite_added_mass == InfiniteAddedMass::Table && table.added_mass_infinite) {
-    result.added_mass_infinite = table.added_mass_infinite->topLeftCorner(kModes, kModes);
+    result.added_mass_infinite = table.added_mass_infinite->topLeftCorner(modes, modes);
   } else {
     if (options.infinite_added_mass == InfiniteAddedMass::Table)
       result.warnings.push_back("the table has no infinite-frequency added mass: Ogilvie's estimate is used");
@@ -359,8 +361,8 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   // Only frequencies whose period fits in the memory can be rebuilt; below them the error is
   // reported separately (a long, slow K tail, typical of finite depth, was cut).
   const double resolved = 2.0 * std::numbers::pi / result.memory_duration;
-  result.kramers_kronig_error = Eigen::VectorXd::Zero(kModes);
-  for (int i = 0; i < kModes; ++i) {
+  result.kramers_kronig_error = Eigen::VectorXd::Zero(modes);
+  for (int i = 0; i < modes; ++i) {
     double scale = 0.0, worst = 0.0, worst_omega = 0.0, worst_below = 0.0, worst_below_omega = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       scale = std::max(scale, std::abs(added_mass[k](i, i)));

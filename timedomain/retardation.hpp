@@ -62,11 +62,12 @@ struct ModePair {
 };
 
 struct RetardationFunctions {
+  int modes = 6;                   // the table's: 6 per body (several bodies coupled, WAMIT's numbering)
   std::vector<ModePair> pairs;     // the (i, j) whose damping is not identically zero
   std::vector<double> omega;       // rad/s: 0, the table's frequencies, the tail
   double table_omega_min = 0.0;    // rad/s: the table's first and last frequencies
   double table_omega_max = 0.0;
-  // The table's A(w) and B(w), 6x6, at its own frequencies (spikes removed when asked).
+  // The table's A(w) and B(w), modes x modes, at its own frequencies (spikes removed when asked).
   std::vector<Eigen::MatrixXd> table_added_mass;
   std::vector<Eigen::MatrixXd> table_damping;
   Eigen::MatrixXd damping;         // omega.size() x pairs.size(): B_ij on that grid
@@ -75,7 +76,7 @@ struct RetardationFunctions {
   double sample_step = 0.0;        // s: step of `samples`
   Eigen::MatrixXd samples;         // K_ij(k * sample_step), k = 0.. up to memory_duration; rows = times
 
-  Eigen::MatrixXd added_mass_infinite;          // 6x6, the one used (options.infinite_added_mass)
+  Eigen::MatrixXd added_mass_infinite;          // modes x modes, the one used (options.infinite_added_mass)
   InfiniteAddedMass added_mass_infinite_source = InfiniteAddedMass::Table;  // Ogilvie's where the table has none
   Eigen::MatrixXd added_mass_infinite_ogilvie;  // 6x6, Ogilvie's estimate
   Eigen::MatrixXd added_mass_infinite_spread;   // 6x6, standard deviation of that estimate over w
@@ -87,12 +88,12 @@ struct RetardationFunctions {
 
   // K_ij(t) for every pair (same order as `pairs`); 0 for t > memory_duration.
   Eigen::VectorXd at(double t) const;
-  // The whole 6x6 K(t).
+  // The whole K(t), modes x modes.
   Eigen::MatrixXd matrix_at(double t) const;
 };
 
-// Throws InputError when the table has no damping, fewer than 3 frequencies, or fewer than 6
-// modes. `source` names the table in messages.
+// Throws InputError when the table has no damping, fewer than 3 frequencies, or a mode count
+// that is not 6 per body. `source` names the table in messages.
 RetardationFunctions compute_retardation(const rao::HydroDatabase& table,
                                          const RetardationOptions& options,
                                          const std::string& source = "");

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/toml_reader.hpp"
+#include "rao/connection_table.hpp"
 #include "rao/rigid_body_mass.hpp"
 
 namespace hydrobem::timedomain {
@@ -90,60 +91,126 @@ SteadyFlowDrag read_flow(const TomlReader& r, const toml::table& t, const std::s
   return flow;
 }
 
+// The mass keys of [body] (prefix "body") or of one [[bodies]] table (prefix "bodies[2]").
+struct MassInput {
+  Matrix6d mass = Matrix6d::Zero();
+  std::optional<double> restoring_vcg;
+  double center_of_gravity_z = 0.0;
+};
+
+MassInput read_mass(const TomlReader& r, const toml::table& body, const std::string& prefix) {
+  MassInput in;
+  const Eigen::Vector3d cog = r.vector<3>(body, prefix, "center_of_gravity").value_or(Eigen::Vector3d::Zero());
+  in.center_of_gravity_z = cog[2];
+  if (const toml::node* m = body.get("mass_matrix")) {
+    if (body.get("mass") || body.get("radii_of_gyration"))
+      r.fail(*m, prefix + ".mass_matrix", "give either mass_matrix or mass with radii_of_gyration, not both");
+    in.mass = diagonal_or_square(r, *m, prefix + ".mass_matrix", 6);
+  } else {
+    const double mass = r.number(body, prefix, "mass").value_or(0.0);
+    const toml::node* radii = body.get("radii_of_gyration");
+    if (!radii) r.fail(body, prefix + ".radii_of_gyration", "is required (m, about the origin) unless mass_matrix is given");
+    const Eigen::Matrix3d gyration = diagonal_or_square(r, *radii, prefix + ".radii_of_gyration", 3);
+    r.checked(body, prefix, [&] { in.mass = rao::rigid_body_mass_matrix(mass, cog, gyration); });
+  }
+  in.restoring_vcg = r.number(body, prefix, "restoring_vcg");
+  return in;
+}
+
 void read_body(const TomlReader& r, const toml::table& root, SimulationFile& sim) {
   const toml::table& body =
       r.required_table(root, "", "body", "mass, center_of_gravity, radii_of_gyration (or mass_matrix)");
   r.only_keys(body, "body", {"mass", "center_of_gravity", "radii_of_gyration", "mass_matrix", "restoring_vcg"});
-  const Eigen::Vector3d cog = r.vector<3>(body, "body", "center_of_gravity").value_or(Eigen::Vector3d::Zero());
-  sim.center_of_gravity_z = cog[2];
-  if (const toml::node* m = body.get("mass_matrix")) {
-    if (body.get("mass") || body.get("radii_of_gyration"))
-      r.fail(*m, "body.mass_matrix", "give either mass_matrix or mass with radii_of_gyration, not both");
-    sim.mass = diagonal_or_square(r, *m, "body.mass_matrix", 6);
-  } else {
-    const double mass = r.number(body, "body", "mass").value_or(0.0);
-    const toml::node* radii = body.get("radii_of_gyration");
-    if (!radii) r.fail(body, "body.radii_of_gyration", "is required (m, about the origin) unless mass_matrix is given");
-    const Eigen::Matrix3d gyration = diagonal_or_square(r, *radii, "body.radii_of_gyration", 3);
-    r.checked(body, "body", [&] { sim.mass = rao::rigid_body_mass_matrix(mass, cog, gyration); });
-  }
-  sim.restoring_vcg = r.number(body, "body", "restoring_vcg");
+  const MassInput in = read_mass(r, body, "body");
+  sim.mass = in.mass, sim.restoring_vcg = in.restoring_vcg, sim.center_of_gravity_z = in.center_of_gravity_z;
 }
 
-void read_external_forces(const TomlReader& r, const toml::table& root, ExternalForces& external) {
-  if (const toml::table* t = r.table(root, "", "damping")) {
-    r.only_keys(*t, "damping", {"linear", "quadratic"});
-    external.damping.linear = r.vector<6>(*t, "damping", "linear").value_or(external.damping.linear);
-    external.damping.quadratic = r.vector<6>(*t, "damping", "quadratic").value_or(external.damping.quadratic);
+// [damping], [springs], [[mooring]], [[fender]], [current] and [wind] of `parent`: the root's for
+// one body, a [[bodies]] table's (prefix "bodies[2]") for each of several.
+void read_external_forces(const TomlReader& r, const toml::table& parent, const std::string& prefix, ExternalForces& external) {
+  const auto key = [&](const char* name) { return TomlReader::dotted(prefix, name); };
+  if (const toml::table* t = r.table(parent, prefix, "damping")) {
+    r.only_keys(*t, key("damping"), {"linear", "quadratic"});
+    external.damping.linear = r.vector<6>(*t, key("damping"), "linear").value_or(external.damping.linear);
+    external.damping.quadratic = r.vector<6>(*t, key("damping"), "quadratic").value_or(external.damping.quadratic);
   }
-  if (const toml::table* t = r.table(root, "", "springs")) {
-    r.only_keys(*t, "springs", {"stiffness"});
-    if (const toml::node* k = t->get("stiffness")) external.springs = diagonal_or_square(r, *k, "springs.stiffness", 6);
+  if (const toml::table* t = r.table(parent, prefix, "springs")) {
+    r.only_keys(*t, key("springs"), {"stiffness"});
+    if (const toml::node* k = t->get("stiffness")) external.springs = diagonal_or_square(r, *k, key("springs") + ".stiffness", 6);
   }
-  for (const toml::table* t : r.tables(root, "", "mooring")) {
-    r.only_keys(*t, "mooring", {"name", "anchor", "fairlead", "stiffness", "pretension"});
+  for (const toml::table* t : r.tables(parent, prefix, "mooring")) {
+    const std::string p = key("mooring");
+    r.only_keys(*t, p, {"name", "anchor", "fairlead", "stiffness", "pretension"});
     MooringLine line;
-    line.name = r.text(*t, "mooring", "name").value_or("");
-    line.anchor = r.vector<3>(*t, "mooring", "anchor").value_or(line.anchor);
-    line.fairlead = r.vector<3>(*t, "mooring", "fairlead").value_or(line.fairlead);
-    line.stiffness = r.number(*t, "mooring", "stiffness").value_or(line.stiffness);
-    line.pretension = r.number(*t, "mooring", "pretension").value_or(line.pretension);
+    line.name = r.text(*t, p, "name").value_or("");
+    line.anchor = r.vector<3>(*t, p, "anchor").value_or(line.anchor);
+    line.fairlead = r.vector<3>(*t, p, "fairlead").value_or(line.fairlead);
+    line.stiffness = r.number(*t, p, "stiffness").value_or(line.stiffness);
+    line.pretension = r.number(*t, p, "pretension").value_or(line.pretension);
     external.lines.push_back(line);
   }
-  for (const toml::table* t : r.tables(root, "", "fender")) {
-    r.only_keys(*t, "fender", {"name", "contact", "normal", "gap", "stiffness", "exponent"});
+  for (const toml::table* t : r.tables(parent, prefix, "fender")) {
+    const std::string p = key("fender");
+    r.only_keys(*t, p, {"name", "contact", "normal", "gap", "stiffness", "exponent"});
     Fender fender;
-    fender.name = r.text(*t, "fender", "name").value_or("");
-    fender.contact = r.vector<3>(*t, "fender", "contact").value_or(fender.contact);
-    fender.normal = r.vector<3>(*t, "fender", "normal").value_or(fender.normal);
-    fender.gap = r.number(*t, "fender", "gap").value_or(fender.gap);
-    fender.stiffness = r.number(*t, "fender", "stiffness").value_or(fender.stiffness);
-    fender.exponent = r.number(*t, "fender", "exponent").value_or(fender.exponent);
+    fender.name = r.text(*t, p, "name").value_or("");
+    fender.contact = r.vector<3>(*t, p, "contact").value_or(fender.contact);
+    fender.normal = r.vector<3>(*t, p, "normal").value_or(fender.normal);
+    fender.gap = r.number(*t, p, "gap").value_or(fender.gap);
+    fender.stiffness = r.number(*t, p, "stiffness").value_or(fender.stiffness);
+    fender.exponent = r.number(*t, p, "exponent").value_or(fender.exponent);
     external.fenders.push_back(fender);
   }
-  if (const toml::table* t = r.table(root, "", "current")) external.current = read_flow(r, *t, "current");
-  if (const toml::table* t = r.table(root, "", "wind")) external.wind = read_flow(r, *t, "wind");
-  r.checked(root, "", [&] { external.validate(); });
+  if (const toml::table* t = r.table(parent, prefix, "current")) external.current = read_flow(r, *t, key("current"));
+  if (const toml::table* t = r.table(parent, prefix, "wind")) external.wind = read_flow(r, *t, key("wind"));
+  r.checked(parent, prefix, [&] { external.validate(); });
+}
+
+// [[bodies]] (simulation_file.hpp): with them the root holds no [body] and none of the one
+// body's external forces.
+void read_bodies(const TomlReader& r, const toml::table& root, SimulationFile& sim) {
+  for (const char* single : {"body", "damping", "springs", "mooring", "fender", "current", "wind"})
+    if (const toml::node* node = root.get(single))
+      r.fail(*node, single, "give each body's in [[bodies]] (a [" + std::string(single) + "] table is for a run of one body)");
+  const std::vector<const toml::table*> tables = r.tables(root, "", "bodies");
+  for (std::size_t b = 0; b < tables.size(); ++b) {
+    const toml::table& t = *tables[b];
+    SimulationBody body;
+    body.key = "bodies[" + std::to_string(b + 1) + "]";
+    r.only_keys(t, body.key, {"name", "mass", "center_of_gravity", "radii_of_gyration", "mass_matrix", "restoring_vcg", "modes",
+                              "xbody", "phibody", "damping", "springs", "mooring", "fender", "current", "wind"});
+    body.name = r.text(t, body.key, "name").value_or("body" + std::to_string(b + 1));
+    if (body.name.empty() || body.name.find_first_of(" \t.,") != std::string::npos)
+      r.fail(t.get("name") ? *t.get("name") : t, body.key + ".name", "must be a non-empty name without blanks, '.' or ','");
+    for (const SimulationBody& other : sim.bodies)
+      if (other.name == body.name)
+        r.fail(t.get("name") ? *t.get("name") : t, body.key + ".name", "\"" + body.name + "\" is the name of " + other.key + " as well");
+    if (const auto modes = r.numbers(t, body.key, "modes", 6)) {
+      const double first = modes->front();
+      for (double m : *modes)
+        if ((m != 0.0 && m != 1.0) || m != first)
+          r.fail(*t.get("modes"), body.key + ".modes",
+                 "is [1, 1, 1, 1, 1, 1] (free) or [0, 0, 0, 0, 0, 0] (held still), WAMIT's IMODE; a body held in some of "
+                 "its modes only is not supported by the stepper");
+      body.held = first == 0.0;
+    }
+    if (const auto x = r.vector<3>(t, body.key, "xbody")) body.frame.origin = *x;
+    body.frame.heading_deg = r.number(t, body.key, "phibody").value_or(0.0);
+    if (!body.held) {
+      const MassInput in = read_mass(r, t, body.key);
+      body.mass = in.mass, body.restoring_vcg = in.restoring_vcg, body.center_of_gravity_z = in.center_of_gravity_z;
+    } else {
+      for (const char* key : {"mass", "center_of_gravity", "radii_of_gyration", "mass_matrix", "restoring_vcg", "damping", "springs",
+                              "mooring", "fender", "current", "wind"})
+        if (const toml::node* node = t.get(key)) r.fail(*node, body.key + "." + key, "a body held still (modes all 0) takes no mass or forces");
+    }
+    read_external_forces(r, t, body.key, body.external);
+    sim.bodies.push_back(std::move(body));
+  }
+  if (sim.bodies.size() < 2) r.fail(*tables.front(), "bodies", "several bodies are two or more [[bodies]] (one body: [body])");
+  std::vector<std::string> names;
+  for (const SimulationBody& body : sim.bodies) names.push_back(body.name);
+  sim.connections = rao::read_connections(r, root, names);
 }
 
 }  // namespace
@@ -172,8 +239,8 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
   const toml::table& root = r.root();
   SimulationFile sim;
   sim.path = path;
-  r.only_keys(root, "", {"tables", "body", "radiation", "simulation", "waves", "external_force", "damping", "springs",
-                         "mooring", "fender", "current", "wind", "drift", "output"});
+  r.only_keys(root, "", {"tables", "body", "bodies", "connections", "radiation", "simulation", "waves", "external_force", "damping",
+                         "springs", "mooring", "fender", "current", "wind", "drift", "output"});
 
   const toml::table& tables = r.required_table(root, "", "tables", "[tables] prefix = \"path/to/wamit_prefix\"");
   r.only_keys(tables, "tables", {"prefix", "rho", "g", "length", "depth"});
@@ -184,7 +251,15 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
   sim.scaling.length = r.number(tables, "tables", "length").value_or(sim.scaling.length);
   r.checked(tables, "tables", [&] { sim.scaling.validate(); });
 
-  read_body(r, root, sim);
+  if (const toml::node* node = root.get("bodies") ? root.get("bodies") : root.get("body"))
+    sim.bodies_line = static_cast<std::size_t>(node->source().begin.line);
+  if (root.get("bodies")) {
+    read_bodies(r, root, sim);
+  } else {
+    read_body(r, root, sim);
+    if (const toml::node* node = root.get("connections")) r.fail(*node, "connections", "join bodies given as [[bodies]] (two or more)");
+  }
+  const std::size_t modes = 6 * std::max<std::size_t>(1, sim.bodies.size());
 
   if (const toml::table* t = r.table(root, "", "radiation")) {
     r.only_keys(*t, "radiation", {"memory_duration", "memory_tolerance", "remove_spikes", "infinite_added_mass",
@@ -208,12 +283,23 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
   stepper.duration = r.number(run, "simulation", "duration").value_or(stepper.duration);
   stepper.time_step = r.number(run, "simulation", "time_step").value_or(stepper.time_step);
   stepper.output_every = static_cast<int>(r.integer(run, "simulation", "output_every").value_or(stepper.output_every));
-  stepper.initial_position = r.vector<6>(run, "simulation", "initial_position").value_or(stepper.initial_position);
-  stepper.initial_velocity = r.vector<6>(run, "simulation", "initial_velocity").value_or(stepper.initial_velocity);
+  // One entry per mode of the tables: 6 x NBODY (a held body's must be 0).
+  const auto state = [&](const char* key) -> Eigen::VectorXd {
+    const auto values = r.numbers(run, "simulation", key, modes);
+    if (!values) return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(modes));
+    for (std::size_t b = 0; b < sim.bodies.size(); ++b)
+      for (std::size_t j = 0; j < 6; ++j)
+        if (sim.bodies[b].held && (*values)[6 * b + j] != 0.0)
+          r.fail(*run.get(key), std::string("simulation.") + key, "mode " + std::to_string(6 * b + j + 1) + " belongs to " + sim.bodies[b].name + ", held still: it must be 0");
+    return Eigen::Map<const Eigen::VectorXd>(values->data(), static_cast<Eigen::Index>(modes));
+  };
+  stepper.initial_position = state("initial_position");
+  stepper.initial_velocity = state("initial_velocity");
   stepper.allow_unstable = r.boolean(run, "simulation", "allow_unstable").value_or(stepper.allow_unstable);
   stepper.max_translation = r.number(run, "simulation", "max_translation").value_or(stepper.max_translation);
   stepper.max_rotation = r.number(run, "simulation", "max_rotation").value_or(stepper.max_rotation);
   sim.external.kinematics = r.choice(run, "simulation", "kinematics", &kinematics_from_string).value_or(sim.external.kinematics);
+  for (SimulationBody& body : sim.bodies) body.external.kinematics = sim.external.kinematics;
   r.checked(run, "", [&] { stepper.validate(); });
 
   if (const toml::table* t = r.table(root, "", "waves")) read_waves(r, *t, sim.waves);
@@ -221,7 +307,7 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
     r.only_keys(*t, "external_force", {"file"});
     sim.external_force_file = r.existing_file(*t, "external_force", "file");
   }
-  read_external_forces(r, root, sim.external);
+  if (sim.bodies.empty()) read_external_forces(r, root, "", sim.external);
 
   if (const toml::table* t = r.table(root, "", "drift")) {
     r.only_keys(*t, "drift", {"table", "slow_drift"});
@@ -230,6 +316,7 @@ SimulationFile read_simulation_file(const std::filesystem::path& path) {
     drift.slow_drift = r.choice(*t, "drift", "slow_drift", &slow_drift_from_string).value_or(drift.slow_drift);
     if (sim.waves.kind == WaveInputKind::None || sim.waves.kind == WaveInputKind::Force)
       r.fail(*t, "drift", "needs [waves] of type regular, components, spectrum or record, not '" + to_string(sim.waves.kind) + "'");
+    if (!sim.bodies.empty()) r.fail(*t, "drift", "the drift force of several bodies is not in the stepper yet (one body only)");
     sim.drift = drift;
   }
 

@@ -1,5 +1,7 @@
 #pragma once
-// One simulation from a parsed simulation file: read the tables, build the radiation memory and
+// One simulation from a parsed simulation file, of one body or of several ([[bodies]]: the
+// tables' 6 x NBODY modes, the memory coupled over all of them, held bodies left out of the
+// system; cummins_stepper.hpp): read the tables, build the radiation memory and
 // its state-space model, choose between it and the direct convolution of K(t)
 // (radiation_model_choice.hpp), assemble the body (M, A_inf, C), build the excitation (first order,
 // plus the second-order drift on the same grid when [drift] is given, plus the [external_force]
@@ -21,7 +23,8 @@ struct SimulationRun {
   RetardationFunctions memory;
   RadiationStateSpace fit;  // the passive state-space fit (empty when radiation.model = "convolution")
   RadiationChoice radiation;  // which model the body uses (body.radiation or body.convolution) and why
-  SimulationResult result;
+  SimulationResult result;  // on every mode of the tables (6 x NBODY; a held body's 0)
+  SystemForces forces;      // the bodies' external forces and connections on the modes that move
   ForceSeries drift;  // the second-order drift force applied (N; N m), empty without [drift]
   std::vector<std::string> warnings;
 };
@@ -30,7 +33,8 @@ struct SimulationRun {
 // validated first; errors name the file and the key. Throws InputError or NumericalError.
 SimulationRun run_simulation(const SimulationFile& simulation);
 
-// CSV: t, x1..x6 (m, rad), v1..v6 (m/s, rad/s), then the line and fender forces (N).
+// CSV: t, x1..xn (m, rad), v1..vn (m/s, rad/s), n = 6 x NBODY in WAMIT's numbering, then the line
+// and fender forces (N) and the connections' absorbed powers (W).
 // Written atomically (core/atomic_file.hpp).
 void write_time_series_csv(const std::filesystem::path& path, const SimulationResult& result);
 

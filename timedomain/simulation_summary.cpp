@@ -5,11 +5,8 @@
 namespace hydrobem::timedomain {
 namespace {
 
-// The six entries of a per-mode vector.
-template <class Vector>
-std::vector<double> six(const Vector& v) {
-  return {v.data(), v.data() + 6};
-}
+// The entries of a per-mode vector (6 x NBODY).
+std::vector<double> entries(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
 }  // namespace
 
@@ -21,15 +18,15 @@ std::vector<std::filesystem::path> write_simulation_outputs(const SimulationFile
   return write_simulation_plots(run.result, drift ? &run.drift : nullptr, sim.plots);
 }
 
-Vector6d largest_motion(const SimulationResult& result) {
-  Vector6d largest = Vector6d::Zero();
+Eigen::VectorXd largest_motion(const SimulationResult& result) {
+  Eigen::VectorXd largest = Eigen::VectorXd::Zero(result.position.empty() ? 6 : result.position.front().size());
   for (const auto& x : result.position) largest = largest.cwiseMax(x.cwiseAbs());
   return largest;
 }
 
-Vector6d mean_drift_force(const SimulationRun& run) {
-  return run.drift.values.cols() > 0 ? Vector6d(run.drift.values.rowwise().mean())
-                                     : Vector6d::Zero();
+Eigen::VectorXd mean_drift_force(const SimulationRun& run) {
+  return run.drift.values.cols() > 0 ? Eigen::VectorXd(run.drift.values.rowwise().mean())
+                                     : Eigen::VectorXd::Zero(largest_motion(run.result).size());
 }
 
 nlohmann::json simulation_summary(const std::filesystem::path& file, const SimulationFile& sim,
@@ -64,9 +61,9 @@ nlohmann::json simulation_summary(const std::filesystem::path& file, const Simul
           {"fit_added_mass_error", radiation.worst_added_mass_error},
           {"passivity_margin", radiation.passivity_margin},
           {"table_passivity_margin", radiation.table_passivity_margin},
-          {"kramers_kronig_error", six(run.memory.kramers_kronig_error)},
-          {"largest_motion", six(largest_motion(run.result))},
-          {"mean_drift_force", six(mean_drift_force(run))},
+          {"kramers_kronig_error", entries(run.memory.kramers_kronig_error)},
+          {"largest_motion", entries(largest_motion(run.result))},
+          {"mean_drift_force", entries(mean_drift_force(run))},
           {"plots", plot_names},
           {"wall_time_s", wall_time_s},
           {"warnings", run.warnings}};

@@ -20,10 +20,10 @@ std::vector<std::filesystem::path> write_simulation_outputs(const SimulationFile
                                                             const SimulationRun& run);
 
 // max_t |x_i(t)| per mode (m, rad).
-Vector6d largest_motion(const SimulationResult& result);
+Eigen::VectorXd largest_motion(const SimulationResult& result);
 
 // The drift force's time mean per mode (N, N m); zero without [drift].
-Vector6d mean_drift_force(const SimulationRun& run);
+Eigen::VectorXd mean_drift_force(const SimulationRun& run);
 
 // The --json summary of the run of `file` (as given), with the plots written and the wall time.
 nlohmann::json simulation_summary(const std::filesystem::path& file, const SimulationFile& sim,

@@ -6,11 +6,11 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "timedomain/mode_names.hpp"
 
 namespace hydrobem::timedomain {
 namespace {
 
-const char* const kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 std::size_t stride_for(std::size_t samples, const TimeSeriesPlotOptions& options) {
   return samples <= options.max_points ? 1 : (samples + options.max_points - 1) / options.max_points;
@@ -51,12 +51,14 @@ void TimeSeriesPlotOptions::validate() const {
 rao::PlotFigure motions_figure(const SimulationResult& result, const TimeSeriesPlotOptions& options) {
   options.validate();
   rao::PlotFigure figure;
-  figure.title = "Motions of the body origin";
+  const int modes = result.position.empty() ? 6 : static_cast<int>(result.position.front().size());
+  figure.title = modes > 6 ? "Motions of the body origins" : "Motions of the body origin";
   const std::size_t stride = stride_for(result.time.size(), options);
-  for (int mode = 0; mode < 6; ++mode) {
-    const bool rotation = mode >= 3;
+  for (int mode = 0; mode < modes; ++mode) {
+    const bool rotation = mode % 6 >= 3;
     const double scale = rotation ? 180.0 / std::numbers::pi : 1.0;
-    figure.panels.push_back(panel(std::to_string(mode + 1) + " " + kModeNames[mode], rotation ? "deg" : "m",
+    const std::string name = modes > 6 ? mode_name(mode, modes) : std::to_string(mode + 1) + " " + rigid_mode_name(mode);
+    figure.panels.push_back(panel(name, rotation ? "deg" : "m",
                                   result.time.size(), stride, [&](std::size_t k) {
                                     return std::pair{result.time[k], scale * result.position[k][mode]};
                                   }));
@@ -67,11 +69,12 @@ rao::PlotFigure motions_figure(const SimulationResult& result, const TimeSeriesP
 rao::PlotFigure channels_figure(const SimulationResult& result, const TimeSeriesPlotOptions& options) {
   options.validate();
   rao::PlotFigure figure;
-  figure.title = "Line tensions and fender forces";
+  figure.title = "Line tensions, fender forces and connection powers";
   const std::size_t stride = stride_for(result.time.size(), options);
   for (std::size_t c = 0; c < result.channel_names.size(); ++c) {
     const auto column = static_cast<Eigen::Index>(c);
-    figure.panels.push_back(panel(result.channel_names[c], "N", result.time.size(), stride, [&](std::size_t k) {
+    const bool power = result.channel_names[c].ends_with("_power");  // system_forces.hpp
+    figure.panels.push_back(panel(result.channel_names[c], power ? "W" : "N", result.time.size(), stride, [&](std::size_t k) {
       return std::pair{result.time[k], result.channels(static_cast<Eigen::Index>(k), column)};
     }));
   }
@@ -86,7 +89,7 @@ rao::PlotFigure force_figure(const ForceSeries& force, const std::string& title,
   const std::size_t stride = stride_for(samples, options);
   for (int mode = 0; mode < 6; ++mode) {
     char title[16];
-    std::snprintf(title, sizeof title, "F%d %s", mode + 1, kModeNames[mode]);
+    std::snprintf(title, sizeof title, "F%d %s", mode + 1, rigid_mode_name(mode));
     figure.panels.push_back(panel(title, mode >= 3 ? "N m" : "N", samples, stride, [&](std::size_t k) {
                                     return std::pair{force.start + static_cast<double>(k) * force.step,
                                                      force.values(mode, static_cast<Eigen::Index>(k))};

@@ -26,17 +26,18 @@ ExcitationTable::ExcitationTable(const rao::HydroDatabase& table, std::string so
   if (table.excitation.size() != table.omega.size() || table.omega.empty() || table.heading_deg.empty())
     throw InputError(source_, 0, "excitation", "the table has no wave excitation X(w, beta) (WAMIT .3 file); waves cannot be applied");
   excitation_.reserve(table.excitation.size());
-  for (const auto& x : table.excitation) excitation_.push_back(x.topRows(6));
+  excitation_ = table.excitation;
+  modes_ = excitation_.front().rows();
   for (std::size_t h = 1; h < heading_deg_.size(); ++h)
     if (!(heading_deg_[h] > heading_deg_[h - 1]))
       throw InputError(source_, 0, "heading", "the table's headings must ascend");
 }
 
-Vector6cd ExcitationTable::at(double omega, double heading_deg) const {
-  if (omega > omega_.back()) return Vector6cd::Zero();
+Eigen::VectorXcd ExcitationTable::at(double omega, double heading_deg) const {
+  if (omega > omega_.back()) return Eigen::VectorXcd::Zero(modes_);
   const GridBracket h = heading_bracket(heading_deg_, heading_deg, source_);
   const GridBracket f = frequency_bracket(omega_, omega);
-  auto at_frequency = [&](std::size_t k) -> Vector6cd {
+  auto at_frequency = [&](std::size_t k) -> Eigen::VectorXcd {
     return (1.0 - h.weight) * excitation_[k].col(static_cast<Eigen::Index>(h.low)) +
            h.weight * excitation_[k].col(static_cast<Eigen::Index>(h.high));
   };
@@ -47,10 +48,10 @@ ForceSeries components_excitation(const std::vector<WaveComponent>& components, 
                                   double step, Eigen::Index count, double ramp) {
   ForceSeries series;
   series.step = step;
-  series.values = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, count);
+  series.values = Eigen::MatrixXd::Zero(table.modes(), count);
   for (const auto& c : components) {
     // Re{a e^{i phi} X e^{i w t}}, e^{i w t} advanced by one rotation per sample.
-    const Vector6cd amplitude = c.amplitude * std::polar(1.0, c.phase) * table.at(c.omega, c.heading_deg);
+    const Eigen::VectorXcd amplitude = c.amplitude * std::polar(1.0, c.phase) * table.at(c.omega, c.heading_deg);
     const std::complex<double> rotation = std::polar(1.0, c.omega * step);
     std::complex<double> phasor = 1.0;
     for (Eigen::Index k = 0; k < count; ++k, phasor *= rotation) series.values.col(k) += (amplitude * phasor).real();
@@ -145,7 +146,7 @@ ForceSeries record_excitation(const WaveRecord& record, const ExcitationTable& t
   // Gauge-to-origin shift and the excitation per bin (Y_k is the coefficient of e^{+i w_k t}).
   const double beta = record.heading_deg * std::numbers::pi / 180.0;
   const double distance = record.gauge_x * std::cos(beta) + record.gauge_y * std::sin(beta);
-  std::vector<Vector6cd> transfer(static_cast<std::size_t>(bins), Vector6cd::Zero());
+  std::vector<Eigen::VectorXcd> transfer(static_cast<std::size_t>(bins), Eigen::VectorXcd::Zero(table.modes()));
   transfer[0] = table.at(0.0, record.heading_deg);
   double energy = 0.0, energy_above = 0.0;
   for (Eigen::Index k = 1; k < bins; ++k) {
@@ -168,9 +169,9 @@ ForceSeries record_excitation(const WaveRecord& record, const ExcitationTable& t
 
   ForceSeries series;
   series.step = record.step;
-  series.values.resize(6, n);
+  series.values.resize(table.modes(), n);
   const fftw_plan inverse = fftw_plan_dft_c2r_1d(static_cast<int>(padded), product.get(), output.data(), FFTW_ESTIMATE);
-  for (int mode = 0; mode < 6; ++mode) {
+  for (Eigen::Index mode = 0; mode < table.modes(); ++mode) {
     for (Eigen::Index k = 0; k < bins; ++k) {
       const std::complex<double> f = std::complex<double>(spectrum[k][0], spectrum[k][1]) * transfer[static_cast<std::size_t>(k)][mode];
       product[k][0] = f.real();

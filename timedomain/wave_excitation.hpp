@@ -1,7 +1,8 @@
 #pragma once
 // First-order wave excitation in the time domain from the table's X(w, beta) (N/m, N m/m per
 // unit wave amplitude, e^{iwt} convention, phase relative to the incident elevation at the body
-// origin; rao/hydro_database.hpp).
+// origin; rao/hydro_database.hpp). Every mode of the table: with several bodies, each body's
+// X is already phased to the global origin (WAMIT's convention), so one wave drives them all.
 //
 // Incident wave of one component (DESIGN.md): eta(x, y, t) = Re{a e^{i phi} e^{i(wt - k(x cos beta
 // + y sin beta))}}, so its elevation at the origin is a cos(wt + phi) and its force is
@@ -27,7 +28,8 @@ class ExcitationTable {
  public:
   // Throws InputError naming `source` when the table has no excitation.
   ExcitationTable(const rao::HydroDatabase& table, std::string source);
-  Vector6cd at(double omega, double heading_deg) const;
+  Eigen::VectorXcd at(double omega, double heading_deg) const;  // one entry per mode of the table
+  Eigen::Index modes() const { return modes_; }
   double omega_max() const { return omega_.back(); }
   double omega_min() const { return omega_.front(); }
   double g() const { return g_; }
@@ -37,7 +39,8 @@ class ExcitationTable {
   std::string source_;
   std::vector<double> omega_;
   std::vector<double> heading_deg_;
-  std::vector<Eigen::MatrixXcd> excitation_;  // 6 x headings per frequency
+  std::vector<Eigen::MatrixXcd> excitation_;  // modes x headings per frequency
+  Eigen::Index modes_ = 0;
   double g_ = 9.80665;
   double depth_ = 0.0;
 };

@@ -58,7 +58,8 @@ TEST(RadiationConvolution, TheRunningSumsEqualTheTrapezoidWrittenOut) {
     for (int i = 0; i < 6; ++i) stage[i] = normal(random);
     for (int half_steps : {0, 1, 2}) {
       const Vector6 expected = trapezoid(model, velocity, n, half_steps, half_steps == 0 ? v : stage);
-      const Vector6 found = memory.force(half_steps, half_steps == 0 ? v : stage);
+      Vector6 found;
+      memory.force(half_steps, half_steps == 0 ? v : stage, found);
       EXPECT_LE((found - expected).norm(), 1e-10 * expected.norm() + 1e-12) << "step " << n << ", stage " << half_steps;
     }
   }

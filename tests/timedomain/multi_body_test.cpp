@@ -1,0 +1,223 @@
+// The stepper for several bodies (issue 18): tables of two hemispheres (R = 1 m) solved together
+// by our solver (tests/data/two_hemispheres/README.md), 1.5 m apart, in regular waves. The reference is the frequency domain of the same tables, mass, springs,
+// damping and connections (rao/equations_of_motion.hpp, rao/body_connections.hpp), which shares
+// no code with the stepper; the steady state is read from the time series by least squares.
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "core/error.hpp"
+#include "rao/body_connections.hpp"
+#include "rao/equations_of_motion.hpp"
+#include "rao/rigid_body_mass.hpp"
+#include "rao/wamit_reader.hpp"
+#include "tests/core/input_error_of.hpp"
+#include "timedomain/simulation_file.hpp"
+#include "timedomain/simulation_run.hpp"
+
+namespace hydrobem::timedomain {
+namespace {
+
+namespace fs = std::filesystem;
+using test::input_error_of;
+
+const fs::path kTables = fs::path(HYDROBEM_TEST_DATA) / "two_hemispheres";
+constexpr double kRho = 1025.0, kG = 9.80665;
+constexpr double kMass = 2146.755;         // rho 2/3 pi R^3
+constexpr double kCogZ = -0.2;             // m, as the tables' .hst was made (no restoring_vcg)
+constexpr double kGyrationAboutCog = 0.5;  // m, the solve's
+constexpr double kAmplitude = 0.1;         // m
+constexpr std::size_t kFrequency = 9;      // the tables' 2.0 rad/s (0.2 + 9 x 0.2)
+constexpr double kOmega = 2.0;
+// Each body's springs and damping (N/m, N m/rad; N s/m, N m s/rad): a soft surge, sway and yaw
+// spring, and damping of roll and pitch, which a hemisphere about its centre does not radiate.
+const Eigen::VectorXd kSprings = (Eigen::VectorXd(6) << 2000.0, 2000.0, 0.0, 0.0, 0.0, 500.0).finished();
+const Eigen::VectorXd kDamping = (Eigen::VectorXd(6) << 300.0, 300.0, 0.0, 500.0, 500.0, 100.0).finished();
+
+std::string list(const Eigen::VectorXd& v) {
+  std::string text = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) text += (i ? ", " : "") + std::to_string(v[i]);
+  return text + "]";
+}
+
+Eigen::Matrix3d gyration_about_origin() {
+  // r^2 about the origin = r^2 about the COG + z_g^2 for roll and pitch (parallel axes).
+  const double r = std::sqrt(kGyrationAboutCog * kGyrationAboutCog + kCogZ * kCogZ);
+  return Eigen::Vector3d(r, r, kGyrationAboutCog).asDiagonal();
+}
+
+struct Body {
+  std::string name;
+  double x = 0.0;     // m, its origin's global x (xbody)
+  bool held = false;  // modes all 0
+};
+
+// A simulation file for `tables` with `bodies`, written next to the test's outputs.
+fs::path write_simulation(const std::string& name, const std::string& tables, const std::vector<Body>& bodies,
+                          double heading_deg, double duration, const std::string& extra = "") {
+  const fs::path file = fs::temp_directory_path() / ("hydrobem_multi_body_" + name + ".toml");
+  std::ofstream out(file);
+  out << "[tables]\nprefix = \"" << (kTables / tables).string() << "\"\nrho = " << kRho << "\ng = " << kG << "\n";
+  const Eigen::Matrix3d r = gyration_about_origin();
+  for (const Body& b : bodies) {
+    out << "[[bodies]]\nname = \"" << b.name << "\"\nxbody = [" << b.x << ", 0.0, 0.0]\n";
+    if (b.held) {
+      out << "modes = [0, 0, 0, 0, 0, 0]\n";
+      continue;
+    }
+    out << "mass = " << kMass << "\ncenter_of_gravity = [0.0, 0.0, " << kCogZ << "]\nradii_of_gyration = [" << r(0, 0) << ", "
+        << r(1, 1) << ", " << r(2, 2) << "]\n";
+    out << "[bodies.springs]\nstiffness = " << list(kSprings) << "\n[bodies.damping]\nlinear = " << list(kDamping) << "\n";
+  }
+  out << extra;
+  out << "[simulation]\nduration = " << duration << "\ntime_step = 0.05\noutput_every = 2\n";
+  out << "[waves]\ntype = \"regular\"\namplitude = " << kAmplitude << "\nomega = " << kOmega << "\nheading = " << heading_deg
+      << "\nramp = 20.0\n";
+  return file;
+}
+
+// The frequency domain of the same bodies: RAOs (modes x headings) at the test frequency.
+Eigen::MatrixXcd frequency_domain(const std::string& tables, const std::vector<Body>& bodies,
+                                  const std::vector<rao::BodyConnection>& connections = {}) {
+  const rao::HydroDatabase db = rao::read_wamit_tables(kTables / tables, {kRho, kG, 1.0});
+  const auto n = static_cast<Eigen::Index>(6 * bodies.size());
+  rao::MotionModel model;
+  model.mass = Eigen::MatrixXd::Zero(n, n);
+  model.external_stiffness = Eigen::MatrixXd::Zero(n, n);
+  model.external_damping = Eigen::MatrixXd::Zero(n, n);
+  model.fixed_modes.assign(static_cast<std::size_t>(n), false);
+  std::vector<rao::BodyFrame> frames;
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    rao::BodyFrame frame;
+    frame.origin.x() = bodies[b].x;
+    frames.push_back(frame);
+    const auto first = static_cast<Eigen::Index>(6 * b);
+    if (bodies[b].held) {
+      for (int j = 0; j < 6; ++j) model.fixed_modes[static_cast<std::size_t>(first + j)] = true;
+      continue;
+    }
+    model.mass.block(first, first, 6, 6) = rao::rigid_body_mass_matrix(kMass, {0.0, 0.0, kCogZ}, gyration_about_origin());
+    model.external_stiffness.block(first, first, 6, 6) = kSprings.asDiagonal();
+    model.external_damping.block(first, first, 6, 6) = kDamping.asDiagonal();
+  }
+  if (!connections.empty()) {
+    const rao::ConnectionMatrices c = rao::connection_matrices(connections, frames);
+    model.external_stiffness += c.stiffness;
+    model.external_damping += c.damping;
+  }
+  EXPECT_NEAR(db.omega[kFrequency], kOmega, 1e-6);  // as the .1 file writes it
+  return rao::solve_rao(db, kFrequency, model);
+}
+
+// The complex amplitude of each mode over the last `periods` whole periods: least squares of
+// x(t) = a0 + a1 t + c cos(wt) + s sin(wt) (a drift of a free mode is not the wave's), A = c - i s,
+// so that x = Re{A e^{iwt}}.
+Eigen::VectorXcd steady_state(const SimulationResult& result, int periods) {
+  const double period = 2.0 * std::numbers::pi / kOmega, end = result.time.back(), start = end - periods * period;
+  std::vector<std::size_t> rows;
+  for (std::size_t k = 0; k < result.time.size(); ++k)
+    if (result.time[k] >= start - 1e-9) rows.push_back(k);
+  Eigen::MatrixXd basis(static_cast<Eigen::Index>(rows.size()), 4);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double t = result.time[rows[r]];
+    basis.row(static_cast<Eigen::Index>(r)) << 1.0, t - end, std::cos(kOmega * t), std::sin(kOmega * t);
+  }
+  const Eigen::Index modes = result.position.front().size();
+  Eigen::VectorXcd amplitude(modes);
+  for (Eigen::Index m = 0; m < modes; ++m) {
+    Eigen::VectorXd x(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t r = 0; r < rows.size(); ++r) x[static_cast<Eigen::Index>(r)] = result.position[rows[r]][m];
+    const Eigen::Vector4d c = basis.colPivHouseholderQr().solve(x);
+    amplitude[m] = {c[2], -c[3]};
+  }
+  return amplitude;
+}
+
+// Every mode whose response is at least 5 % of the largest of its kind (translations, rotations)
+// agrees within 1 % and 2 deg; the others (yaw of an axisymmetric body, sway at head seas) are
+// zero in both to that share.
+void expect_steady_state(const Eigen::VectorXcd& found, const Eigen::VectorXcd& expected) {
+  ASSERT_EQ(found.size(), expected.size());
+  double largest[2] = {0.0, 0.0};
+  for (Eigen::Index m = 0; m < expected.size(); ++m) largest[m % 6 >= 3] = std::max(largest[m % 6 >= 3], std::abs(expected[m]));
+  for (Eigen::Index m = 0; m < expected.size(); ++m) {
+    const double scale = largest[m % 6 >= 3];
+    if (std::abs(expected[m]) < 0.05 * scale) {
+      EXPECT_LT(std::abs(found[m]), 0.05 * scale) << "mode " << m + 1;
+      continue;
+    }
+    const std::complex<double> ratio = found[m] / expected[m];
+    EXPECT_LT(std::abs(std::abs(ratio) - 1.0), 0.01) << "mode " << m + 1 << ": " << found[m] << " vs " << expected[m];
+    EXPECT_LT(std::abs(std::arg(ratio)) * 180.0 / std::numbers::pi, 2.0) << "mode " << m + 1 << ": " << found[m] << " vs " << expected[m];
+  }
+}
+
+TEST(MultiBodyStepper, APtoBetweenTwoCloseBodiesGivesTheCoupledRaoAndItsMeanPowerOverAThousandPeriods) {
+  const std::vector<Body> bodies{{"a", -1.75}, {"b", 1.75}};
+  rao::BodyConnection pto;
+  pto.body_a = 0, pto.body_b = 1, pto.axis = Eigen::Vector3d::UnitZ(), pto.stiffness = 3000.0, pto.damping = 4000.0;
+  const std::string connection =
+      "[[connections]]\nbodies = [\"a\", \"b\"]\npoints = [[0, 0, 0], [0, 0, 0]]\naxis = [0, 0, 1]\nstiffness = 3000.0\ndamping = 4000.0\n";
+  const double period = 2.0 * std::numbers::pi / kOmega;
+  const SimulationRun run =
+      run_simulation(read_simulation_file(write_simulation("pto", "near", bodies, 0.0, 1000.0 * period, connection)));
+  const Eigen::VectorXcd expected = kAmplitude * frequency_domain("near", bodies, {pto}).col(0);
+  const Eigen::VectorXcd found = steady_state(run.result, 10);
+  expect_steady_state(found, expected);
+  // Bounded: after the first 50 periods the heave never exceeds its steady amplitude by 1 %.
+  for (std::size_t k = 0; k < run.result.time.size(); ++k) {
+    if (run.result.time[k] <= 50.0 * period) continue;
+    for (int m : {2, 8}) ASSERT_LE(std::abs(run.result.position[k][m]), 1.01 * std::abs(expected[m])) << "t = " << run.result.time[k];
+  }
+
+  // The damper's mean power over the last 10 periods against 0.5 w^2 c |x3b - x3a|^2.
+  ASSERT_EQ(run.result.channel_names.back(), "connection1_power");
+  const Eigen::Index column = run.result.channels.cols() - 1;
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < run.result.time.size(); ++k)
+    if (run.result.time[k] > run.result.time.back() - 10.0 * period + 1e-9) sum += run.result.channels(static_cast<Eigen::Index>(k), column), ++count;
+  const double power = 0.5 * kOmega * kOmega * pto.damping * std::norm(expected[8] - expected[2]);
+  EXPECT_NEAR(sum / count, power, 0.01 * power);
+}
+
+TEST(MultiBodyStepper, AFloatingBodyBesideAHeldOneMovesAsTheFrequencyDomainSays) {
+  const std::vector<Body> bodies{{"quay", -1.75, true}, {"b", 1.75}};
+  const SimulationRun run = run_simulation(read_simulation_file(write_simulation("held", "near", bodies, 0.0, 200.0)));
+  const Eigen::VectorXcd found = steady_state(run.result, 10);
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(std::abs(found[j]), 0.0) << "the held body moved in mode " << j + 1;
+  expect_steady_state(found.tail(6), kAmplitude * frequency_domain("near", bodies).col(0).tail(6));
+  EXPECT_EQ(run.body.modes(), 6);  // the held body's modes are not in the system
+}
+
+TEST(MultiBodyStepper, TablesOfTwoBodiesWithMassForOneAreRefusedNamingTheFileLineAndField) {
+  const fs::path file = fs::temp_directory_path() / "hydrobem_multi_body_one.toml";
+  std::ofstream(file) << "[tables]\nprefix = \"" << (kTables / "near").string() << "\"\n\n[body]\nmass = 2146.755\n"
+                      << "radii_of_gyration = [0.54, 0.54, 0.5]\n[simulation]\nduration = 10.0\ntime_step = 0.05\n";
+  const InputError error = input_error_of([&] { run_simulation(read_simulation_file(file)); });
+  EXPECT_EQ(error.file(), file.string());
+  EXPECT_EQ(error.line(), 4);
+  EXPECT_EQ(error.field(), "body");
+  EXPECT_NE(error.message().find("12 modes (2 bodies)"), std::string::npos) << error.message();
+}
+
+TEST(MultiBodyStepper, AConnectionNamingAMissingBodyIsRefusedNamingTheFileLineAndField) {
+  const fs::path file = write_simulation("missing", "near", {{"a", -1.75}, {"b", 1.75}}, 0.0, 10.0,
+                                         "[[connections]]\nbodies = [\"a\", \"c\"]\npoints = [[0, 0, 0], [0, 0, 0]]\n");
+  const InputError error = input_error_of([&] { read_simulation_file(file); });
+  EXPECT_EQ(error.file(), file.string());
+  EXPECT_GT(error.line(), 0);
+  EXPECT_EQ(error.field(), "connections[1].bodies");
+  EXPECT_NE(error.message().find("no body is named \"c\""), std::string::npos) << error.message();
+}
+
+}  // namespace
+}  // namespace hydrobem::timedomain
