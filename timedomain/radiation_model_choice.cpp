@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -21,6 +22,10 @@ constexpr int kModes = 6;
 // diag(1/sqrt(max|B_ii|)) B diag(...), the fit's warn_damping_error) is not physical (an
 // irregular frequency): no passive model follows it, and it is not compared.
 constexpr double kUnphysicalTable = 0.02;
+constexpr int kRaoFitIterations = 8;   // Gauss-Newton steps of rao_fitted_added_mass_infinite
+constexpr double kRaoFitNorm = 8.0;   // p of the L_p norm its later steps minimise
+constexpr int kRaoFitHalvings = 6;    // of a step that does not improve the criterion
+constexpr double kRaoFitRidge = 1e-6;  // of the scaled normal matrix's unit diagonal
 const std::array<const char*, kModes> kModeNames{"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 // xi = Z^-1 X, Z = C - w^2 (M + A) + i w (B + D) (e^{iwt}; rao/equations_of_motion.hpp).
@@ -56,45 +61,158 @@ std::string PredictedRaoError::describe() const {
   return text.str();
 }
 
-PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const FitBody& body,
-                                      const std::function<Eigen::MatrixXcd(double)>& transfer,
-                                      const Eigen::MatrixXd& added_mass_infinite) {
+namespace {
+
+// The criterion's comparison set (header): the table's frequencies, its responses xi = Z^-1 X and
+// the (frequency, heading, mode) compared.
+struct Comparison {
   std::vector<double> omega;
+  std::vector<Eigen::MatrixXcd> excitation;  // X (6 x headings), or the unit forces
+  std::vector<Eigen::MatrixXcd> table;       // the table's xi
+  std::vector<Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>> compared;  // 6 x headings
+};
+
+Comparison comparison(const RetardationFunctions& memory, const FitBody& body) {
+  Comparison c;
   for (double w : memory.omega)
-    if (w >= memory.table_omega_min && w <= memory.table_omega_max) omega.push_back(w);
-  const std::size_t n = omega.size();
+    if (w >= memory.table_omega_min && w <= memory.table_omega_max) c.omega.push_back(w);
+  const std::size_t n = c.omega.size();
   HYDROBEM_VERIFY(n == memory.table_damping.size(), n << " table frequencies vs " << memory.table_damping.size());
   const bool forced = body.excitation.size() == n;
   Eigen::VectorXd beta = Eigen::VectorXd::Zero(kModes);
   for (const Eigen::MatrixXd& b : memory.table_damping) beta = beta.cwiseMax(b.diagonal().cwiseAbs());
   const Eigen::VectorXd s = beta.unaryExpr([](double x) { return x > 0.0 ? 1.0 / std::sqrt(x) : 0.0; });
-  std::vector<Eigen::MatrixXcd> table(n), model(n);
   std::vector<bool> physical(n, true);
   Eigen::VectorXd peak = Eigen::VectorXd::Zero(kModes);
   for (std::size_t k = 0; k < n; ++k) {
-    const double w = omega[k];
     const Eigen::MatrixXd b = s.asDiagonal() * (0.5 * (memory.table_damping[k] + memory.table_damping[k].transpose())) * s.asDiagonal();
     physical[k] = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(b, Eigen::EigenvaluesOnly).eigenvalues()[0] >= -kUnphysicalTable;
-    const Eigen::MatrixXcd x = forced ? Eigen::MatrixXcd(body.excitation[k].topRows(kModes)) : Eigen::MatrixXcd::Identity(kModes, kModes);
-    table[k] = response(body, w, memory.table_added_mass[k], memory.table_damping[k], x);
-    const Eigen::MatrixXcd h = transfer(w);
-    model[k] = response(body, w, added_mass_infinite + h.imag() / w, h.real(), x);
-    peak = peak.cwiseMax(table[k].cwiseAbs().rowwise().maxCoeff());
+    c.excitation.push_back(forced ? Eigen::MatrixXcd(body.excitation[k].topRows(kModes)) : Eigen::MatrixXcd::Identity(kModes, kModes));
+    c.table.push_back(response(body, c.omega[k], memory.table_added_mass[k], memory.table_damping[k], c.excitation[k]));
+    peak = peak.cwiseMax(c.table[k].cwiseAbs().rowwise().maxCoeff());
   }
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::MatrixXd magnitude = c.table[k].cwiseAbs();
+    c.compared.emplace_back(kModes, magnitude.cols());
+    for (Eigen::Index h = 0; h < magnitude.cols(); ++h)
+      for (int m = 0; m < kModes; ++m)
+        c.compared[k](m, h) = physical[k] && magnitude(m, h) >= kResponseFraction * peak[m] && magnitude(m, h) > 0.0;
+  }
+  return c;
+}
+
+// The criterion over the comparison set for a model given by H(iw) at its frequencies.
+PredictedRaoError rao_error(const Comparison& c, const FitBody& body, const std::vector<Eigen::MatrixXcd>& transfer,
+                            const Eigen::MatrixXd& added_mass_infinite) {
   PredictedRaoError error;
-  for (std::size_t k = 0; k < n; ++k)
-    for (Eigen::Index h = 0; physical[k] && h < table[k].cols(); ++h)
+  for (std::size_t k = 0; k < c.omega.size(); ++k) {
+    const double w = c.omega[k];
+    const Eigen::MatrixXcd& h = transfer[k];
+    const Eigen::MatrixXcd model = response(body, w, added_mass_infinite + h.imag() / w, h.real(), c.excitation[k]);
+    for (Eigen::Index head = 0; head < model.cols(); ++head)
       for (int m = 0; m < kModes; ++m) {
-        const std::complex<double> expected = table[k](m, h);
-        if (!(std::abs(expected) >= kResponseFraction * peak[m]) || expected == 0.0) continue;
-        const std::complex<double> ratio = model[k](m, h) / expected;
+        if (!c.compared[k](m, head)) continue;
+        const std::complex<double> ratio = model(m, head) / c.table[k](m, head);
         const double amplitude = std::abs(std::abs(ratio) - 1.0), phase = std::abs(std::arg(ratio)) * 180.0 / std::numbers::pi;
         if (error.amplitude_mode < 0 || amplitude > error.amplitude)
-          error.amplitude = amplitude, error.amplitude_mode = m, error.amplitude_omega = omega[k], error.amplitude_heading = static_cast<int>(h);
+          error.amplitude = amplitude, error.amplitude_mode = m, error.amplitude_omega = w, error.amplitude_heading = static_cast<int>(head);
         if (error.phase_mode < 0 || phase > error.phase_deg)
-          error.phase_deg = phase, error.phase_mode = m, error.phase_omega = omega[k], error.phase_heading = static_cast<int>(h);
+          error.phase_deg = phase, error.phase_mode = m, error.phase_omega = w, error.phase_heading = static_cast<int>(head);
       }
+  }
   return error;
+}
+
+std::vector<Eigen::MatrixXcd> transfers(const Comparison& c, const std::function<Eigen::MatrixXcd(double)>& transfer) {
+  std::vector<Eigen::MatrixXcd> h;
+  for (double w : c.omega) h.push_back(transfer(w));
+  return h;
+}
+
+double score(const PredictedRaoError& e) { return std::max(e.amplitude / kRaoAmplitudeTolerance, e.phase_deg / kRaoPhaseToleranceDeg); }
+
+}  // namespace
+
+PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const FitBody& body,
+                                      const std::function<Eigen::MatrixXcd(double)>& transfer,
+                                      const Eigen::MatrixXd& added_mass_infinite) {
+  const Comparison c = comparison(memory, body);
+  return rao_error(c, body, transfers(c, transfer), added_mass_infinite);
+}
+
+Eigen::MatrixXd rao_fitted_added_mass_infinite(const RetardationFunctions& memory, const FitBody& body,
+                                               const std::function<Eigen::MatrixXcd(double)>& transfer, const Eigen::MatrixXd& start) {
+  const Comparison c = comparison(memory, body);
+  // The unknowns: A_inf,ij = A_inf,ji of the coupled pairs, i <= j.
+  std::vector<ModePair> unknowns;
+  for (const ModePair& p : memory.pairs)
+    if (p.row <= p.col) unknowns.push_back(p);
+  const auto u = static_cast<Eigen::Index>(unknowns.size());
+  const std::vector<Eigen::MatrixXcd> h = transfers(c, transfer);
+  std::vector<Eigen::MatrixXd> real_h(c.omega.size()), added(c.omega.size());
+  for (std::size_t k = 0; k < c.omega.size(); ++k) real_h[k] = h[k].real(), added[k] = h[k].imag() / c.omega[k];
+  Eigen::MatrixXd fitted = start;
+  double best = score(rao_error(c, body, h, fitted));
+  for (int iteration = 0; iteration < kRaoFitIterations; ++iteration) {
+    // Gauss-Newton on r = xi_model / xi - 1 (real and imaginary parts) over the compared set:
+    // d xi_model / d A_inf,ij = Z^-1 (w^2 E_ij) xi_model, E_ij the symmetric unit matrix.
+    std::vector<Eigen::RowVectorXd> rows;
+    std::vector<double> residuals;
+    for (std::size_t k = 0; k < c.omega.size(); ++k) {
+      const double w = c.omega[k];
+      const Eigen::MatrixXcd z = (body.stiffness - w * w * (body.mass + fitted + added[k])).cast<std::complex<double>>() +
+                                 std::complex<double>(0.0, w) * (real_h[k] + body.damping).cast<std::complex<double>>();
+      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu = z.partialPivLu();
+      const Eigen::MatrixXcd model = lu.solve(c.excitation[k]);
+      std::vector<Eigen::MatrixXcd> derivative(unknowns.size());
+      for (std::size_t q = 0; q < unknowns.size(); ++q) {
+        const auto [i, j] = unknowns[q];
+        Eigen::MatrixXcd e = Eigen::MatrixXcd::Zero(kModes, model.cols());
+        e.row(i) += w * w * model.row(j);
+        if (i != j) e.row(j) += w * w * model.row(i);
+        derivative[q] = lu.solve(e);
+      }
+      for (Eigen::Index head = 0; head < model.cols(); ++head)
+        for (int m = 0; m < kModes; ++m) {
+          if (!c.compared[k](m, head)) continue;
+          const std::complex<double> expected = c.table[k](m, head), r = model(m, head) / expected - 1.0;
+          Eigen::RowVectorXd re(u), im(u);
+          for (std::size_t q = 0; q < unknowns.size(); ++q) {
+            const std::complex<double> d = derivative[q](m, head) / expected;
+            re[static_cast<Eigen::Index>(q)] = d.real(), im[static_cast<Eigen::Index>(q)] = d.imag();
+          }
+          // Iteratively reweighted (IRLS) towards the criterion's largest error: the L_p norm of
+          // |r|, weight |r|^((p - 2) / 2) on each row, after the first (least-squares) step.
+          const double weight = iteration == 0 ? 1.0 : std::pow(std::abs(r), 0.5 * (kRaoFitNorm - 2.0));
+          rows.push_back(weight * re), residuals.push_back(weight * r.real());
+          rows.push_back(weight * im), residuals.push_back(weight * r.imag());
+        }
+    }
+    if (rows.empty()) return fitted;
+    Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(rows.size()), u);
+    for (std::size_t r = 0; r < rows.size(); ++r) jacobian.row(static_cast<Eigen::Index>(r)) = rows[r];
+    const Eigen::Map<const Eigen::VectorXd> r(residuals.data(), static_cast<Eigen::Index>(residuals.size()));
+    // Columns scaled to unit norm; a ridge of kRaoFitRidge keeps the entries the response does not
+    // see where they were (Levenberg-Marquardt).
+    const Eigen::VectorXd norms = jacobian.colwise().norm().transpose().unaryExpr([](double x) { return x > 0.0 ? x : 1.0; });
+    const Eigen::MatrixXd scaled = jacobian * norms.cwiseInverse().asDiagonal();
+    const Eigen::MatrixXd normal = scaled.transpose() * scaled + kRaoFitRidge * Eigen::MatrixXd::Identity(u, u);
+    const Eigen::VectorXd step = norms.cwiseInverse().asDiagonal() * normal.ldlt().solve(-scaled.transpose() * r);
+    // The step, halved until the criterion improves; none that does ends the fit.
+    bool improved = false;
+    for (int halving = 0; halving < kRaoFitHalvings && !improved; ++halving) {
+      Eigen::MatrixXd trial = fitted;
+      for (std::size_t q = 0; q < unknowns.size(); ++q) {
+        const auto [i, j] = unknowns[q];
+        trial(i, j) += std::ldexp(step[static_cast<Eigen::Index>(q)], -halving);
+        trial(j, i) = trial(i, j);
+      }
+      const double trial_score = score(rao_error(c, body, h, trial));
+      if (trial_score < best) best = trial_score, fitted = trial, improved = true;
+    }
+    if (!improved) break;
+  }
+  return fitted;
 }
 
 double RadiationCandidate::score() const {
@@ -126,8 +244,16 @@ RadiationChoice choose_radiation_model(const RetardationFunctions& memory, const
     };
     add(convolution, source);
     if (automatic && !choice.candidates.back().error.accurate()) {
-      convolution.added_mass_infinite = fitted_added_mass_infinite(convolution, memory, fit_weights(memory, body));
-      add(std::move(convolution), "fitted to the table's A(w) at the natural frequencies");
+      convolution.added_mass_infinite = fitted_added_mass_infinite(convolution, memory, fit_weights(memory, body, std::numeric_limits<double>::infinity()));
+      add(convolution, "fitted to the table's A(w) at the natural frequencies");
+      // Refined on the RAO only where this convolution is the closest so far (header).
+      const auto closest = std::min_element(choice.candidates.begin(), choice.candidates.end(),
+                                            [](const RadiationCandidate& a, const RadiationCandidate& b) { return a.score() < b.score(); });
+      if (!choice.candidates.back().error.accurate() && closest == choice.candidates.end() - 1) {
+        convolution.added_mass_infinite = rao_fitted_added_mass_infinite(
+            memory, body, [&](double w) { return convolution.transfer(w); }, convolution.added_mass_infinite);
+        add(std::move(convolution), "fitted to the table's RAO");
+      }
     }
   }
   // The first accurate candidate, else the closest (the earlier on a tie).

@@ -21,7 +21,12 @@
 //      table's w = inf row, or Ogilvie's estimate: RetardationOptions::infinite_added_mass);
 //   3. the direct convolution with A_inf fitted to the table's A(w) at the body's natural
 //      frequencies (fitted_added_mass_infinite, radiation_convolution.hpp): where the table's
-//      w = inf row is not the A_inf its own A(w) and B(w) imply (our tanker: docs/timedomain.md).
+//      w = inf row is not the A_inf its own A(w) and B(w) imply (our tanker: docs/timedomain.md);
+//   4. where 3 is not accurate but the closest so far, the same convolution with its A_inf refined
+//      on the criterion itself (rao_fitted_added_mass_infinite): A_inf is the one constant
+//      Ogilvie's relation leaves free, and a table truncated at w_N fixes it only up to the damping
+//      it does not hold. It is not tried where another model is closer: an error the constant was
+//      fitted to is no fair ground to prefer it over a model whose error was not.
 // When none is accurate, the one closest to the criterion (the larger of amplitude / 1 % and
 // phase / 2 deg; the earlier on a tie) is used, with a warning. The convolutions are tried only
 // where the time step allows them (dt <= pi / w_N). `model = "state_space"` or "convolution"
@@ -61,6 +66,14 @@ struct PredictedRaoError {
 PredictedRaoError predicted_rao_error(const RetardationFunctions& memory, const FitBody& body,
                                       const std::function<Eigen::MatrixXcd(double)>& transfer,
                                       const Eigen::MatrixXd& added_mass_infinite);
+
+// The A_inf (symmetric, the coupled pairs' entries; the others as in `start`) that minimises the
+// sum over the criterion's comparison set of |xi_model / xi - 1|^2 for the model H(iw): Gauss-Newton
+// from `start`, d xi_model / d A_inf = Z_model^-1 w^2 xi_model, with a small Levenberg-Marquardt
+// ridge so that entries the response does not see stay where they were.
+Eigen::MatrixXd rao_fitted_added_mass_infinite(const RetardationFunctions& memory, const FitBody& body,
+                                               const std::function<Eigen::MatrixXcd(double)>& transfer,
+                                               const Eigen::MatrixXd& start);
 
 // One model the choice considered.
 struct RadiationCandidate {

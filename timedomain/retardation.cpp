@@ -17,6 +17,10 @@ constexpr double kMaxProbeDuration = 600.0;  // s: longest memory searched autom
 constexpr int kMinMemorySamples = 64;
 constexpr double kNegligibleCoupling = 1e-4;  // of sqrt(max|B_ii| max|B_jj|)
 constexpr double kNegligibleDamping = 1e-6;   // of the table's largest |B_ij|
+// The tail exponents' range (retardation.hpp); 1 keeps the cutoff's K(0) finite.
+constexpr double kLowestTailExponent = 1.0;
+constexpr double kHighestTailExponent = 8.0;
+constexpr int kBisections = 60;  // halvings of [1, 8]: n to 6e-18
 
 std::string mode_name(int i, int j) {
   std::ostringstream name;
@@ -138,10 +142,24 @@ double fit_tail_exponent(const std::vector<double>& omega, const std::vector<dou
   const double denominator = count * sxx - sx * sx;
   if (count < 2 || denominator <= 0.0) return 3.0;
   const double slope = (count * sxy - sx * sy) / denominator;
-  return std::clamp(-slope, 1.0, 8.0);
+  return std::clamp(-slope, kLowestTailExponent, kHighestTailExponent);
+}
+
+// The tail's shape (w_N / w)^n above w_N, zero where it has fallen below the cutoff (header).
+double tail_shape(double w_top, double w, double exponent, double cutoff) {
+  const double shape = std::pow(w_top / w, exponent);
+  return shape >= cutoff ? shape : 0.0;
 }
 
 }  // namespace
+
+std::string to_string(TailModel tail) { return tail == TailModel::Consistent ? "consistent" : "power_law"; }
+
+TailModel tail_model_from_string(const std::string& text) {
+  if (text == "consistent") return TailModel::Consistent;
+  if (text == "power_law") return TailModel::PowerLaw;
+  throw InputError("", 0, "radiation.tail", "'" + text + "' is not one of: consistent, power_law");
+}
 
 std::string to_string(InfiniteAddedMass source) {
   return source == InfiniteAddedMass::Table ? "table" : "ogilvie";
@@ -231,8 +249,12 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   std::erase_if(result.pairs, [&](ModePair p) { return !active(p.row) || !active(p.col); });
   const std::size_t pair_count = result.pairs.size();
   const double w_top = table.omega.back();
+  // The power-law fit: the tail of TailModel::PowerLaw, and the first guess of the consistent one
+  // (which fixes the memory duration below).
+  const bool consistent = options.tail == TailModel::Consistent && table.added_mass_infinite.has_value();
+  result.tail = consistent ? TailModel::Consistent : TailModel::PowerLaw;
   std::vector<double> tail_exponents(pair_count);
-  double longest_tail = 1.0;
+  double longest_tail = consistent ? std::pow(options.tail_cutoff, -1.0 / kLowestTailExponent) : 1.0;
   for (std::size_t p = 0; p < pair_count; ++p) {
     std::vector<double> values(n);
     for (std::size_t k = 0; k < n; ++k) values[k] = damping[k](result.pairs[p].row, result.pairs[p].col);
@@ -251,21 +273,15 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   for (double w = w_top * kTailRatio; w < w_top * longest_tail * kTailRatio; w *= kTailRatio) grid.push_back(w);
 
   result.damping = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(grid.size()), static_cast<Eigen::Index>(pair_count));
-  for (std::size_t p = 0; p < pair_count; ++p) {
+  // Column p of B on the grid: 0 at w = 0, the table, B_ij(w_N) (w_N / w)^n above.
+  const auto fill_column = [&](std::size_t p, double exponent) {
     const auto [i, j] = result.pairs[p];
     const double b_top = damping.back()(i, j);
-    for (std::size_t k = 0; k < grid.size(); ++k) {
-      const auto row = static_cast<Eigen::Index>(k);
-      if (k < table_offset) continue;  // B(0) = 0
-      if (k < table_offset + n) {
-        result.damping(row, static_cast<Eigen::Index>(p)) = damping[k - table_offset](i, j);
-      } else {
-        const double shape = std::pow(w_top / grid[k], tail_exponents[p]);
-        if (shape >= options.tail_cutoff) result.damping(row, static_cast<Eigen::Index>(p)) = b_top * shape;
-      }
-    }
-  }
-  result.tail_exponent = tail_exponents;
+    for (std::size_t k = table_offset; k < grid.size(); ++k)
+      result.damping(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(p)) =
+          k < table_offset + n ? damping[k - table_offset](i, j) : b_top * tail_shape(w_top, grid[k], exponent, options.tail_cutoff);
+  };
+  for (std::size_t p = 0; p < pair_count; ++p) fill_column(p, tail_exponents[p]);
 
   for (int i = 0; i < kModes; ++i) {
     double peak = 0.0;
@@ -322,11 +338,63 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
   result.samples = probe_samples.topRows(kept);
   result.memory_duration = result.sample_step * static_cast<double>(kept - 1);
 
-  // Ogilvie (1964): A_inf = A(w) + (1/w) int_0^T K(t) sin(wt) dt, at every table frequency.
   std::vector<double> times(static_cast<std::size_t>(kept));
   for (Eigen::Index k = 0; k < kept; ++k) times[static_cast<std::size_t>(k)] = static_cast<double>(k) * result.sample_step;
-  std::vector<Eigen::MatrixXd> sine_part(n, Eigen::MatrixXd::Zero(kModes, kModes));
   std::vector<double> weights;
+  const std::size_t upper = n / 2;  // Ogilvie's estimate: the mean over the upper half of the table
+  if (consistent) {
+    // The estimate below is linear in B on the grid: mean_k [A_ij(w_k)] + sum_g G_g B_ij(v_g), with
+    // G_g = sum_m c_m (2/pi) F_mg, F the Filon cosine weights of K(t_m) and c_m the mean over k of
+    // the sine weights of (1/w_k) int K sin(w_k t) dt.
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(kept);
+    for (std::size_t k = upper; k < n; ++k) {
+      linear_filon_weights(times, table.omega[k], Oscillation::Sine, weights);
+      c += Eigen::Map<const Eigen::VectorXd>(weights.data(), kept) / (table.omega[k] * static_cast<double>(n - upper));
+    }
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid.size()));
+    for (Eigen::Index m = 0; m < kept; ++m) {
+      linear_filon_weights(grid, times[static_cast<std::size_t>(m)], Oscillation::Cosine, weights);
+      g += (2.0 / std::numbers::pi) * c[m] * Eigen::Map<const Eigen::VectorXd>(weights.data(), static_cast<Eigen::Index>(grid.size()));
+    }
+    Eigen::VectorXd alpha = Eigen::VectorXd::Zero(kModes);
+    for (const auto& a : added_mass) alpha = alpha.cwiseMax(a.diagonal().cwiseAbs());
+    const Eigen::MatrixXd& row = *table.added_mass_infinite;
+    for (std::size_t p = 0; p < pair_count; ++p) {
+      const auto [i, j] = result.pairs[p];
+      double mean_added_mass = 0.0;
+      for (std::size_t k = upper; k < n; ++k) mean_added_mass += added_mass[k](i, j) / static_cast<double>(n - upper);
+      // The miss of Ogilvie's estimate against the row with exponent x: increasing in x.
+      const auto miss = [&](double x) {
+        fill_column(p, x);
+        return mean_added_mass + g.dot(result.damping.col(static_cast<Eigen::Index>(p))) - row(i, j);
+      };
+      double low = kLowestTailExponent, high = kHighestTailExponent;
+      const double miss_low = miss(low), miss_high = miss(high);
+      double exponent = std::abs(miss_low) <= std::abs(miss_high) ? low : high;
+      if ((miss_low < 0.0) != (miss_high < 0.0)) {
+        for (int b = 0; b < kBisections; ++b) {
+          const double middle = 0.5 * (low + high);
+          ((miss(middle) < 0.0) == (miss_low < 0.0) ? low : high) = middle;
+        }
+        exponent = 0.5 * (low + high);
+      }
+      tail_exponents[p] = exponent;
+      const double left = std::abs(miss(exponent)), scale = std::sqrt(alpha[i] * alpha[j]);
+      if (left > kTailConsistencyTolerance * scale) {
+        std::ostringstream w;
+        w << "no tail B_" << i + 1 << j + 1 << "(w_N) (w_N/w)^n with n in [" << kLowestTailExponent << ", " << kHighestTailExponent
+          << "] makes Ogilvie's A_inf reproduce the table's w = inf row: n = " << exponent << " misses it by "
+          << 100.0 * left / scale << "% of sqrt(max|A_" << i + 1 << i + 1 << "| max|A_" << j + 1 << j + 1 << "|) (tolerance "
+          << 100.0 * kTailConsistencyTolerance << "%)";
+        result.warnings.push_back(w.str());
+      }
+    }
+    for (Eigen::Index m = 0; m < kept; ++m) result.samples.row(m) = result.at(times[static_cast<std::size_t>(m)]).transpose();
+  }
+  result.tail_exponent = tail_exponents;
+
+  // Ogilvie (1964): A_inf = A(w) + (1/w) int_0^T K(t) sin(wt) dt, at every table frequency.
+  std::vector<Eigen::MatrixXd> sine_part(n, Eigen::MatrixXd::Zero(kModes, kModes));
   for (std::size_t k = 0; k < n; ++k) {
     linear_filon_weights(times, table.omega[k], Oscillation::Sine, weights);
     const Eigen::Map<const Eigen::VectorXd> w(weights.data(), kept);
@@ -334,7 +402,6 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
     for (std::size_t p = 0; p < pair_count; ++p)
       sine_part[k](result.pairs[p].row, result.pairs[p].col) = integral[static_cast<Eigen::Index>(p)] / table.omega[k];
   }
-  const std::size_t upper = n / 2;
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(kModes, kModes), sum2 = sum;
   for (std::size_t k = upper; k < n; ++k) {
     const Eigen::MatrixXd estimate = added_mass[k] + sine_part[k];

@@ -11,9 +11,22 @@
 //
 // Treatment of the table (stated so that a user can judge it):
 // - B(0) = 0 is added below the first frequency (3D radiation damping vanishes as w -> 0).
-// - Above the last frequency w_N every B_ij is continued by a power law B_ij(w_N) (w_N/w)^n, n
-//   fitted by least squares on log|B| over the last `tail_fit_points` samples (clamped to
-//   [1, 8]; 3 when the samples change sign), until it falls to `tail_cutoff` of B_ij(w_N).
+// - Above the last frequency w_N every B_ij is continued by a power law B_ij(w_N) (w_N/w)^n until
+//   it falls to `tail_cutoff` of B_ij(w_N), n in [1, 8] chosen per pair (`tail`):
+//   * TailModel::Consistent (default, where the table has a w = inf row): n such that Ogilvie's
+//     estimate of A_inf,ij below (from this very K, the memory cut as below) equals the table's
+//     row. By Kramers-Kronig (Ogilvie 1964; Kotik & Mangulis 1962),
+//       A(w) - A_inf = (2/pi) PV int_0^inf B(v) / (v^2 - w^2) dv,
+//     so a table's A(w) and its A_inf row fix one moment of the damping it does not hold,
+//     (2/pi) int_{w_N}^inf B(v) / (v^2 - w^2) dv: the tail must carry that moment, whatever the
+//     table's last samples' slope (a truncated table whose B still rises or falls slowly at w_N:
+//     our tanker's horizontal modes at 52-68 % of their peak, docs/timedomain.md). The estimate
+//     rises monotonically with n (less damping above w_N), so n is found by bisection; where no n
+//     in [1, 8] reaches the row (a pair whose B_ij(w_N) is too small to carry the moment), the
+//     bound nearer to it is used, warned about when the miss exceeds kTailConsistencyTolerance of
+//     sqrt(max|A_ii| max|A_jj|). Without a w = inf row, the power-law fit below.
+//   * TailModel::PowerLaw: n fitted by least squares on log|B| over the last `tail_fit_points`
+//     samples (3 when the samples change sign).
 // - B is linear between samples and its transform is exact for that interpolant
 //   (timedomain/oscillatory_integral.hpp), so no frequency step or aliasing enters K.
 // - Irregular-frequency spikes are found on the diagonal: a sample that departs from the cubic
@@ -43,10 +56,20 @@ enum class InfiniteAddedMass {
 std::string to_string(InfiniteAddedMass source);
 InfiniteAddedMass infinite_added_mass_from_string(const std::string& text);  // throws InputError
 
+// How B(w) is continued above the table's last frequency (header).
+enum class TailModel { Consistent, PowerLaw };
+std::string to_string(TailModel tail);
+TailModel tail_model_from_string(const std::string& text);  // throws InputError
+
+// A consistent tail that misses the table's A_inf row by more than this of
+// sqrt(max|A_ii| max|A_jj|) is warned about.
+inline constexpr double kTailConsistencyTolerance = 1e-3;
+
 struct RetardationOptions {
   double memory_duration = 0.0;   // s; 0 = automatic (memory_tolerance), else K is cut here
   double memory_tolerance = 1e-3;  // automatic duration: |K_ij| stays below this * sqrt(max|K_ii| max|K_jj|)
-  int tail_fit_points = 6;        // samples at the top of the table that fix the tail exponent
+  TailModel tail = TailModel::Consistent;
+  int tail_fit_points = 6;        // TailModel::PowerLaw: samples at the top of the table that fix its exponent
   double tail_cutoff = 1e-3;      // the tail ends where (w_N/w)^n falls to this
   double spike_tolerance = 0.05;  // spike: departure from the neighbours' cubic > this * max|B_ii|
   bool remove_spikes = false;     // replace spikes by the line through their neighbours
@@ -71,6 +94,7 @@ struct RetardationFunctions {
   std::vector<Eigen::MatrixXd> table_damping;
   Eigen::MatrixXd damping;         // omega.size() x pairs.size(): B_ij on that grid
   std::vector<double> tail_exponent;  // per pair: n of the power-law tail
+  TailModel tail = TailModel::Consistent;  // the tail used (PowerLaw where the table has no w = inf row)
   double memory_duration = 0.0;    // s: K is taken as zero after this
   double sample_step = 0.0;        // s: step of `samples`
   Eigen::MatrixXd samples;         // K_ij(k * sample_step), k = 0.. up to memory_duration; rows = times

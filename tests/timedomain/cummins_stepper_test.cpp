@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "rao/equations_of_motion.hpp"
+#include "rao/axisymmetric_headings.hpp"
 #include "rao/rigid_body_mass.hpp"
 #include "rao/wamit_reader.hpp"
 #include "timedomain/cummins_stepper.hpp"
@@ -414,6 +415,9 @@ class SharedTables : public ::testing::TestWithParam<TableCase> {};
 TEST_P(SharedTables, FreeOrMooredIsPassiveStableBoundedAndFollowsTheRao) {
   const TableCase& tc = GetParam();
   rao::HydroDatabase table = rao::read_wamit_tables(kData / tc.prefix, {tc.rho, tc.g, 1.0});
+  // The tables of axisymmetric bodies (hemisphere, cylinder) hold heading 0 only: the others are
+  // turned from it (rao/axisymmetric_headings.hpp, which refuses a table that is not axisymmetric).
+  if (table.heading_count() == 1 && tc.headings_deg.size() > 1) table = rao::with_axisymmetric_headings(table, tc.headings_deg, tc.prefix);
   BodyModel body;
   Eigen::Matrix3d radii = tc.radii.asDiagonal();
   body.mass = rao::rigid_body_mass_matrix(tc.mass, Eigen::Vector3d(0.0, 0.0, tc.zg), radii);
@@ -486,9 +490,9 @@ TEST_P(SharedTables, FreeOrMooredIsPassiveStableBoundedAndFollowsTheRao) {
 }
 
 // Every shared table set and our tanker, free and moored (soft springs in the modes without
-// restoring), three periods, two headings where the table has them (the hemisphere's and the
-// cylinder's tables, of axisymmetric bodies, hold heading 0 only), 3 h at full scale or 1000
-// heave periods at model scale, with the defaults of `simulate` (the automatic radiation model).
+// restoring), three periods, two headings (the hemisphere's and the cylinder's second, 45 deg,
+// turned from their tables' heading 0), 3 h at full scale or 1000 heave periods at model scale,
+// with the defaults of `simulate` (the automatic radiation model).
 constexpr auto kStateSpace = RadiationModelKind::StateSpace;
 constexpr auto kConvolution = RadiationModelKind::Convolution;
 INSTANTIATE_TEST_SUITE_P(
@@ -496,16 +500,18 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // R = 1 m hemisphere (deep water), mass rho V, heave period ~2 s: 1000 periods.
         TableCase{"hemisphere", "wamit/01_hemisphere_R1_deep_quarter/sphere", 1025.0, 1025.0 * 2.07293, -0.2,
-                  Eigen::Vector3d(0.4, 0.4, 0.4), 0.05, 2000.0, {39, 59, 79}, {0.0}, kConvolution},
+                  Eigen::Vector3d(0.4, 0.4, 0.4), 0.05, 2000.0, {39, 59, 79}, {0.0, 45.0}, kConvolution},
         TableCase{"hemisphere_moored", "wamit/01_hemisphere_R1_deep_quarter/sphere", 1025.0, 1025.0 * 2.07293, -0.2,
-                  Eigen::Vector3d(0.4, 0.4, 0.4), 0.05, 2000.0, {39, 59, 79}, {0.0}, kConvolution, true,
+                  Eigen::Vector3d(0.4, 0.4, 0.4), 0.05, 2000.0, {39, 59, 79}, {0.0, 45.0}, kConvolution, true,
                   (Vector6d() << 200.0, 200.0, 0.0, 0.0, 0.0, 0.0).finished()},
         // The 0.35 m cylinder in 3 m of water (model scale), mass rho V, COG 0.4 m down, heave
-        // period ~1.8 s: 2000 s, at 2, 4 and 6 rad/s.
+        // period ~1.8 s: 2000 s, at 2, 4 and 6 rad/s. From 45 deg its roll (resonance 3.4 rad/s,
+        // radiation damping ~0) is excited: the state space misses that resonance's RAO by 18 %,
+        // the convolution with A_inf fitted at the natural frequencies by 0.06 %, and is chosen.
         TableCase{"cylinder", "wamit/03_cylinder_R0.35_T0.63_h3/cyl", 1000.0, 1000.0 * std::numbers::pi * 0.35 * 0.35 * 0.63, -0.4,
-                  Eigen::Vector3d(0.5, 0.5, 0.25), 0.02, 2000.0, {49, 99, 149}, {0.0}, kStateSpace},
+                  Eigen::Vector3d(0.5, 0.5, 0.25), 0.02, 2000.0, {49, 99, 149}, {0.0, 45.0}, kConvolution},
         TableCase{"cylinder_moored", "wamit/03_cylinder_R0.35_T0.63_h3/cyl", 1000.0, 1000.0 * std::numbers::pi * 0.35 * 0.35 * 0.63, -0.4,
-                  Eigen::Vector3d(0.5, 0.5, 0.25), 0.02, 2000.0, {49, 99, 149}, {0.0}, kStateSpace, true,
+                  Eigen::Vector3d(0.5, 0.5, 0.25), 0.02, 2000.0, {49, 99, 149}, {0.0, 45.0}, kConvolution, true,
                   (Vector6d() << 200.0, 200.0, 0.0, 0.0, 0.0, 50.0).finished()},
         // IEA 15 MW VolturnUS-S semi (200 m water), mass rho V (V = 20206 m^3), COG 5 m down: 3 h.
         // Not at its heave resonance (~0.3 rad/s), where radiation damping alone leaves 3 h too short

@@ -52,30 +52,38 @@ TEST(RadiationModelChoice, SemiSubmersibleFallsBackToTheConvolutionAndSaysWhy) {
 }
 
 // Our 246 m tanker (tests/data/tanker: mass rho V, COG 2.4 m down, radii 9.6, 61.5, 61.5 m), free:
-// its roll resonance (0.495 rad/s, 0.24 % of critical) is decided by the inertia. The table's
-// w = inf row is not the A_inf its own A(w) and B(w) imply (docs/timedomain.md: A_44 0.7 %,
-// A_22 5 %, A_24 10 % above Ogilvie's), so the convolution with it misses the RAO by ~45 %; with
-// A_inf fitted at the natural frequencies the miss is ~1.5 % at the resonance's table frequency,
-// the closest of the three, and the one `simulate` takes, saying so in a warning.
-TEST(RadiationModelChoice, TankerTakesTheConvolutionWithAInfFittedAtItsNaturalFrequencies) {
+// its roll resonance (0.495 rad/s, 0.24 % of critical) is decided by the inertia, so that an
+// added-mass error of 2e-4 of I_44 + A_44 is 1 % of the RAO at the table frequency 0.5 rad/s. The
+// table ends at 1.4 rad/s where the horizontal modes' damping is still 52-68 % of its peak; the
+// consistent tail (retardation.hpp) makes Ogilvie's A_inf the table's row in every mode that
+// matters, and the power law it takes falls as w^-2.7 to w^-3.0. With it the convolution with the
+// table's row misses the RAO by ~10 %, with A_inf fitted at the natural frequencies by ~2 % (the
+// table's A(w) - A_model(w) varies by 1e5 kg across the resonance's flank), and with A_inf refined
+// on the RAO by 1.04 % at the table's first frequency (heave, 0.2 rad/s: the table's A_33 there is
+// not the one its B implies, Kramers-Kronig 8 % of max|A_33|), within 1 % / 2 deg elsewhere: the
+// one `simulate` takes, saying so in a warning.
+TEST(RadiationModelChoice, TankerTakesTheConvolutionWithAInfRefinedOnItsRao) {
   rao::HydroDatabase table = rao::read_wamit_tables(std::filesystem::path(HYDROBEM_TEST_DATA) / "tanker/tanker", {1025.0, 9.80665, 1.0});
   const Eigen::MatrixXd mass = rao::rigid_body_mass_matrix(7.771011e7, Eigen::Vector3d(0.0, 0.0, -2.4), Eigen::Vector3d(9.6, 61.5, 61.5).asDiagonal());
   const RetardationFunctions memory = compute_retardation(table, {});
+  ASSERT_EQ(memory.tail, TailModel::Consistent);
+  for (int i : {0, 1, 3, 5})  // surge, sway, roll, yaw: Ogilvie's A_inf is the row
+    EXPECT_NEAR(memory.added_mass_infinite_ogilvie(i, i) / table.added_mass_infinite->coeff(i, i), 1.0, 1e-4) << "mode " << i + 1;
+  EXPECT_NEAR(memory.added_mass_infinite_ogilvie(1, 3) / table.added_mass_infinite->coeff(1, 3), 1.0, 1e-4);
+  const FitBody body{mass, table.restoring->topLeftCorner(6, 6), Eigen::MatrixXd::Zero(6, 6), table.excitation};
   RadiationModels models;
-  const RadiationChoice choice = choose_radiation_model(memory, FitBody{mass, table.restoring->topLeftCorner(6, 6), Eigen::MatrixXd::Zero(6, 6), table.excitation},
-                                                        RadiationModelKind::Automatic, {}, 0.1, models);
-  ASSERT_EQ(choice.candidates.size(), 3u);
+  const RadiationChoice choice = choose_radiation_model(memory, body, RadiationModelKind::Automatic, {}, 0.1, models);
+  ASSERT_EQ(choice.candidates.size(), 4u) << choice.reason;
   EXPECT_EQ(choice.used, RadiationModelKind::Convolution);
-  EXPECT_EQ(choice.chosen, 2u);
-  EXPECT_GT(choice.candidates[0].error.amplitude, 0.1) << choice.reason;  // state space
-  EXPECT_GT(choice.candidates[1].error.amplitude, 0.3) << choice.reason;  // the table's A(inf)
-  EXPECT_LT(choice.candidates[2].error.amplitude, 0.02) << choice.reason;
-  EXPECT_LT(choice.candidates[2].error.phase_deg, kRaoPhaseToleranceDeg) << choice.reason;
-  EXPECT_EQ(choice.candidates[2].error.amplitude_mode, 1);  // sway, at the sway-roll resonance
-  EXPECT_NEAR(choice.candidates[2].error.amplitude_omega, 0.5, 1e-6);
-  // The fitted A_44 is Ogilvie's (2.22e9 kg m^2), not the table's row (2.24e9).
-  EXPECT_NEAR(models.convolution.added_mass_infinite(3, 3) / memory.added_mass_infinite_ogilvie(3, 3), 1.0, 0.002);
-  EXPECT_GT(table.added_mass_infinite->coeff(3, 3) / models.convolution.added_mass_infinite(3, 3), 1.005);
+  EXPECT_EQ(choice.chosen, 3u);
+  EXPECT_GT(choice.candidates[0].error.amplitude, 0.1) << choice.reason;   // state space
+  EXPECT_GT(choice.candidates[1].error.amplitude, 0.05) << choice.reason;  // the table's A(inf)
+  EXPECT_GT(choice.candidates[2].error.amplitude, 0.015) << choice.reason;  // fitted at the natural frequencies
+  const PredictedRaoError& refined = choice.candidates[3].error;
+  EXPECT_LT(refined.amplitude, 0.0105) << choice.reason;
+  EXPECT_LT(refined.phase_deg, 1.0) << choice.reason;
+  EXPECT_EQ(refined.amplitude_mode, 2) << choice.reason;  // heave, at the table's first frequency
+  EXPECT_NEAR(refined.amplitude_omega, 0.2, 1e-6);
 }
 
 TEST(RadiationModelChoice, TheModelAskedForIsUsedWhateverItsAccuracy) {

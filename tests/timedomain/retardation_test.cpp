@@ -55,8 +55,10 @@ TEST(Retardation, MatchesTheTransformOfARationalDampingCurve) {
   RetardationOptions options;
   options.memory_duration = 20.0;
   options.tail_cutoff = 1e-4;
+  options.tail = TailModel::PowerLaw;  // fitted on the last samples: the curve's own w^-2
   const RetardationFunctions memory = compute_retardation(rational_heave_table(), options);
   ASSERT_EQ(memory.pairs.size(), 1u);
+  EXPECT_EQ(memory.tail, TailModel::PowerLaw);
   EXPECT_NEAR(memory.tail_exponent[0], 2.0, 0.05);
   // The table stops at 20 rad/s; the power-law tail restores all but ~2a/w_end of int B dw.
   constexpr double kTolerance = 3e-3;  // of K(0) = 1
@@ -67,11 +69,60 @@ TEST(Retardation, OgilvieRecoversTheInfiniteAddedMassOfARationalTable) {
   RetardationOptions options;
   options.memory_duration = 30.0;
   options.infinite_added_mass = InfiniteAddedMass::Ogilvie;
+  options.tail = TailModel::PowerLaw;  // the consistent tail would reproduce the row by construction
   const RetardationFunctions memory = compute_retardation(rational_heave_table(), options);
   constexpr double kTolerance = 2e-3;  // kg, against A_inf = 3 and an A(w) that varies by ~0.5
   EXPECT_NEAR(memory.added_mass_infinite_ogilvie(2, 2), kInfiniteAddedMass, kTolerance);
   EXPECT_NEAR(memory.added_mass_infinite(2, 2), kInfiniteAddedMass, kTolerance);
   EXPECT_LT(memory.kramers_kronig_error[2], 5e-3);
+}
+
+// The rational table cut at 2.6 rad/s, just past its damping peak (B(2.6) = 0.55 max B, as our
+// tanker's horizontal modes at 1.4 rad/s): its last samples fall as w^-4.0, steeper than the
+// curve's w^-2 asymptote, so the fitted power law leaves out damping above the table and Ogilvie's
+// A_inf is 0.1 % above the row. The consistent tail carries the moment the row implies (n = 3.6):
+// Ogilvie's A_inf is the row, and K(t), which the condition does not impose, is closer to the
+// analytic kernel (the largest error 0.074 against 0.111 of K(0) = 1; one power law cannot follow
+// both the fall past the peak and the w^-2 asymptote), A(w) rebuilt within 0.2 % of max A.
+TEST(Retardation, TheConsistentTailOfATruncatedTableCarriesTheDampingItsRowImplies) {
+  rao::HydroDatabase table = rational_heave_table();
+  const std::size_t kept = 52;  // 0.05 .. 2.6 rad/s
+  table.omega.resize(kept), table.added_mass.resize(kept), table.damping.resize(kept);
+  RetardationOptions options;
+  options.memory_duration = 30.0;
+  const RetardationFunctions consistent = compute_retardation(table, options);
+  options.tail = TailModel::PowerLaw;
+  const RetardationFunctions power_law = compute_retardation(table, options);
+  ASSERT_EQ(consistent.tail, TailModel::Consistent);
+  EXPECT_NEAR(consistent.added_mass_infinite_ogilvie(2, 2), kInfiniteAddedMass, 1e-6);  // the condition it is built on
+  EXPECT_GT(power_law.added_mass_infinite_ogilvie(2, 2) - kInfiniteAddedMass, 2e-3);    // too little damping above the table
+  EXPECT_LT(consistent.tail_exponent[0], power_law.tail_exponent[0]);
+  EXPECT_LT(consistent.kramers_kronig_error[2], 3e-3);
+  double consistent_kernel = 0.0, power_law_kernel = 0.0;
+  for (double t = 0.0; t <= 15.0; t += 0.125) {
+    consistent_kernel = std::max(consistent_kernel, std::abs(consistent.matrix_at(t)(2, 2) - analytic_kernel(t)));
+    power_law_kernel = std::max(power_law_kernel, std::abs(power_law.matrix_at(t)(2, 2) - analytic_kernel(t)));
+  }
+  EXPECT_LT(consistent_kernel, 0.75 * power_law_kernel);
+}
+
+// Without a w = inf row the power law is fitted (the consistent tail needs the row).
+TEST(Retardation, ATableWithoutAnInfiniteFrequencyRowFallsBackToThePowerLaw) {
+  rao::HydroDatabase table = rational_heave_table();
+  table.added_mass_infinite.reset();
+  const RetardationFunctions memory = compute_retardation(table, {});
+  EXPECT_EQ(memory.tail, TailModel::PowerLaw);
+  EXPECT_NEAR(memory.tail_exponent[0], 2.0, 0.05);
+}
+
+TEST(Retardation, AnUnknownTailIsRefusedNamingTheKey) {
+  try {
+    tail_model_from_string("exponential");
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.field(), "radiation.tail");
+    EXPECT_NE(error.message().find("consistent, power_law"), std::string::npos);
+  }
 }
 
 TEST(Retardation, KramersKronigCheckFlagsAnAddedMassThatDoesNotBelongToTheDamping) {
