@@ -29,9 +29,9 @@ namespace py = pybind11;
 namespace hydrobem::python {
 namespace {
 
-// Samples x 6 of a per-sample list of mode vectors.
-Eigen::MatrixXd by_sample(const std::vector<timedomain::Vector6d>& series) {
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(series.size()), 6);
+// Samples x modes (6 x NBODY) of a per-sample list of mode vectors.
+Eigen::MatrixXd by_sample(const std::vector<Eigen::VectorXd>& series) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(series.size()), series.empty() ? 6 : series.front().size());
   for (std::size_t k = 0; k < series.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = series[k];
   return out;
 }
