@@ -372,7 +372,8 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
       };
       double low = kLowestTailExponent, high = kHighestTailExponent;
       const double miss_low = miss(low), miss_high = miss(high);
-      double exponent = std::abs(miss_low) <= std::abs(miss_high) ? low : high;
+      const double fitted = tail_exponents[p];
+      double exponent = fitted;  // no exponent in the range meets the row: the fitted power law stays
       if ((miss_low < 0.0) != (miss_high < 0.0)) {
         for (int b = 0; b < kBisections; ++b) {
           const double middle = 0.5 * (low + high);
@@ -385,7 +386,7 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
       if (left > kTailConsistencyTolerance * scale) {
         std::ostringstream w;
         w << "no tail B_" << i + 1 << j + 1 << "(w_N) (w_N/w)^n with n in [" << kLowestTailExponent << ", " << kHighestTailExponent
-          << "] makes Ogilvie's A_inf reproduce the table's w = inf row: n = " << exponent << " misses it by "
+          << "] makes Ogilvie's A_inf reproduce the table's w = inf row: the fitted n = " << exponent << " kept, missing it by "
           << 100.0 * left / scale << "% of sqrt(max|A_" << i + 1 << i + 1 << "| max|A_" << j + 1 << j + 1 << "|) (tolerance "
           << 100.0 * kTailConsistencyTolerance << "%)";
         result.warnings.push_back(w.str());
