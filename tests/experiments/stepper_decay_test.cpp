@@ -80,7 +80,7 @@ TEST_P(StepperDecay, GivesTheNaturalPeriodAndDampingTheTablesImply) {
   }
   options.duration = dc.periods * expected.period;
   options.initial_position = dc.release * expected.shape;  // released in the coupled mode shape
-  const timedomain::SimulationResult result = timedomain::simulate(body, {}, nullptr, options);
+  const timedomain::SimulationResult result = timedomain::simulate(body, timedomain::ExternalForces{}, nullptr, options);
   Eigen::VectorXd signal(static_cast<Eigen::Index>(result.position.size()));
   for (std::size_t k = 0; k < result.position.size(); ++k) signal[static_cast<Eigen::Index>(k)] = result.position[k][dc.mode];
 
