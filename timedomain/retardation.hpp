@@ -23,7 +23,7 @@
 //     our tanker's horizontal modes at 52-68 % of their peak, docs/timedomain.md). The estimate
 //     rises monotonically with n (less damping above w_N), so n is found by bisection; where no n
 //     in [1, 8] reaches the row (a pair whose B_ij(w_N) is too small to carry the moment), the
-//     bound nearer to it is used, warned about when the miss exceeds kTailConsistencyTolerance of
+//     power law fitted below stays, warned about when the miss exceeds kTailConsistencyTolerance of
 //     sqrt(max|A_ii| max|A_jj|). Without a w = inf row, the power-law fit below.
 //   * TailModel::PowerLaw: n fitted by least squares on log|B| over the last `tail_fit_points`
 //     samples (3 when the samples change sign).
