@@ -56,23 +56,34 @@ std::string rao_text(const RunSpec& spec, const RunResult& r) {
   return spec.wamit_files.motions ? r.raos.brief_report() : "not computed (IOPTN(4) = 0)";
 }
 
-// "direct", or "iterative, 9 to 14 GMRES iterations, largest residual 4.2e-09".
+// "direct (dense LU)", or "iterative, 9 to 14 GMRES iterations, largest residual 4.2e-09", with
+// the steps that the automatic method solved by the dense LU after GMRES did not converge.
 std::string solver_text(const RunResult& r) {
   if (r.solver_reports.empty()) return "none";
-  const panel::SolverReport& first = r.solver_reports.front().solver;
-  if (first.method == panel::SolveMethod::Direct) return "direct (dense LU)";
-  int fewest = 1 << 30, most = 0;
+  int fewest = 1 << 30, most = 0, fallbacks = 0;
+  bool iterative = false;
   double residual = 0.0;
   for (const auto& f : r.solver_reports) {
+    if (f.solver.direct_fallback) ++fallbacks;
+    if (f.solver.method != panel::SolveMethod::Iterative) continue;
+    iterative = true;
     for (int it : f.solver.iterations) {
       fewest = std::min(fewest, it);
       most = std::max(most, it);
     }
     residual = std::max(residual, f.solver.max_residual);
   }
-  char text[160];
-  std::snprintf(text, sizeof text, "iterative, %d to %d GMRES iterations, largest residual %.2g",
-                fewest, most, residual);
+  std::string text = "direct (dense LU)";
+  if (iterative) {
+    char line[160];
+    std::snprintf(line, sizeof line, "iterative, %d to %d GMRES iterations, largest residual %.2g",
+                  fewest, most, residual);
+    text = line;
+  }
+  if (fallbacks > 0) {
+    text += "; " + std::to_string(fallbacks) + " of " + std::to_string(r.solver_reports.size()) +
+            " steps by the dense LU after GMRES did not converge";
+  }
   return text;
 }
 
@@ -124,6 +135,7 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
     const panel::SolverReport& s = f.solver;
     solver.push_back({{"omega", f.omega},
                       {"method", std::string(panel::to_string(s.method))},
+                      {"direct_fallback", s.direct_fallback},
                       {"iterations", s.iterations},
                       {"max_residual", std::isnan(s.max_residual) ? nlohmann::json()
                                                                   : nlohmann::json(s.max_residual)},

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "panel/class_operators.hpp"
 #include "panel/dense_lu.hpp"
+#include "panel/frequency_solver.hpp"
 #include "panel/gmres.hpp"
 #include "panel/near_field_preconditioner.hpp"
 
@@ -15,10 +16,10 @@ ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const Symme
                                      const GreenFunctionChoice& green,
                                      const std::vector<Eigen::MatrixXd>& source_multipliers,
                                      const SolverOptions& options)
-    : options_(options) {
+    : surface_(surface), group_(group), green_(green), options_(options) {
   const long unknowns = system_unknowns(surface, green);
-  const auto n = static_cast<double>(unknowns);
   if (solves_iteratively(options, unknowns)) {
+    if (options.method == SolveMethod::Auto) source_multipliers_ = source_multipliers;
     operators_ = make_class_operators(surface, group, green, source_multipliers, options);
     report_.method = SolveMethod::Iterative;
     report_.compression_ratio = 0.0;
@@ -30,9 +31,19 @@ ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const Symme
   } else {
     systems_ = assemble_influence_matrices(surface, group, green, source_multipliers);
     report_.method = SolveMethod::Direct;
+    const auto n = static_cast<double>(unknowns);
     report_.operator_memory_bytes =
         static_cast<double>(systems_.size()) * n * n * sizeof(std::complex<double>);
   }
+}
+
+void ClassSystemSolver::assemble_dense() {
+  operators_.clear();  // the later classes' right-hand sides come from the dense assembly
+  systems_ = assemble_influence_matrices(surface_, group_, green_, source_multipliers_);
+  source_multipliers_.clear();
+  const auto n = static_cast<double>(system_unknowns(surface_, green_));
+  report_.operator_memory_bytes +=
+      static_cast<double>(systems_.size()) * n * n * sizeof(std::complex<double>);
 }
 
 const Eigen::MatrixXcd& ClassSystemSolver::source_product(int cls) const {
@@ -63,6 +74,13 @@ Eigen::MatrixXcd ClassSystemSolver::solve(int cls, const Eigen::MatrixXcd& rhs,
       solved.iterations.empty() ? 0 : *std::max_element(solved.iterations.begin(), solved.iterations.end()));
   report_.max_residual = std::max(report_.max_residual, solved.max_residual());
   if (!solved.all_converged()) {
+    if (options_.method == SolveMethod::Auto &&
+        influence_memory_bytes(surface_, group_) <= memory_limit_bytes(options_)) {
+      report_.direct_fallback = true;
+      report_.method = SolveMethod::Direct;
+      assemble_dense();
+      return solve_with_refinement(std::move(systems_.at(c).system), rhs).solution;
+    }
     std::size_t failed = 0;
     for (bool ok : solved.converged) failed += ok ? 0 : 1;
     std::ostringstream message;

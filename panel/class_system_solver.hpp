@@ -3,7 +3,12 @@
 // solved (SolverOptions::method): by the dense LU with single-precision factorisation and
 // refinement (panel/dense_lu.hpp), or by GMRES (panel/gmres.hpp) on the class operators
 // (panel/class_operators.hpp) preconditioned by the LU of their near field
-// (panel/near_field_preconditioner.hpp). What was done is kept in a SolverReport.
+// (panel/near_field_preconditioner.hpp). What was done is kept in a SolverReport. Under
+// SolveMethod::Auto a class whose GMRES does not converge is solved by the dense LU instead, and
+// so are the classes after it (the dense matrices are assembled for all of them at once), when
+// they fit in memory: near a frequency beyond the mesh's resolution the class system can be too
+// ill-conditioned for the near-field preconditioner (bench/RESULTS.md, issue 17), while the LU
+// answers whatever the conditioning.
 #include <limits>
 #include <vector>
 
@@ -20,6 +25,9 @@ namespace hydrobem::panel {
 // How the systems of one frequency were solved.
 struct SolverReport {
   SolveMethod method = SolveMethod::Direct;  // as used: Direct or Iterative
+  // Auto only: GMRES did not converge on a class (its steps and residual are in `iterations` and
+  // `max_residual`) and that class and the later ones were solved by the dense LU.
+  bool direct_fallback = false;
   // Iterative: per symmetry class, the most GMRES steps any of its right-hand sides took.
   std::vector<int> iterations;
   // Iterative: the largest final ||b - A x|| / ||b|| over the classes' right-hand sides; NaN for
@@ -45,12 +53,20 @@ class ClassSystemSolver {
   // Solves class c's system for the columns of rhs; `initial_guess` (same shape, may be null)
   // starts GMRES (the direct method ignores it). Each class is solved once: its matrix or
   // operator is released afterwards. Throws NumericalError for a singular matrix or, iterative,
-  // when a right-hand side does not reach the tolerance in options.iterative_max_iterations.
+  // when a right-hand side does not reach the tolerance in options.iterative_max_iterations
+  // (under SolveMethod::Auto only when the dense matrices do not fit in memory either).
   Eigen::MatrixXcd solve(int cls, const Eigen::MatrixXcd& rhs,
                          const Eigen::MatrixXcd* initial_guess = nullptr);
   const SolverReport& report() const { return report_; }
 
  private:
+  // The dense matrices of every class, for the direct method or Auto's fallback.
+  void assemble_dense();
+
+  const BoundarySurface& surface_;
+  const SymmetryGroup& group_;
+  GreenFunctionChoice green_;
+  std::vector<Eigen::MatrixXd> source_multipliers_;  // kept for Auto's fallback only
   SolverOptions options_;
   std::vector<ClassSystem> systems_;      // direct
   std::vector<ClassOperator> operators_;  // iterative

@@ -37,6 +37,10 @@ void SolverOptions::validate() const {
   if (!(near_field_factor >= 0.0 && near_field_factor <= 10.0)) {
     reject("near_field_factor", near_field_factor, "must lie in [0, 10] (0: the diagonal only)");
   }
+  if (iterative_above_deep < 0) reject("iterative_above_deep", iterative_above_deep, "must be >= 0");
+  if (iterative_above_finite_depth < 0) {
+    reject("iterative_above_finite_depth", iterative_above_finite_depth, "must be >= 0");
+  }
   if (compressed_above < 0) reject("compressed_above", compressed_above, "must be >= 0");
   if (!(compression_tolerance >= 1e-12 && compression_tolerance <= 1e-3)) {
     reject("compression_tolerance", compression_tolerance,
@@ -65,7 +69,9 @@ bool solves_iteratively(const SolverOptions& options, long unknowns) {
   switch (options.method) {
     case SolveMethod::Direct: return false;
     case SolveMethod::Iterative: return true;
-    case SolveMethod::Auto: return unknowns > kIterativeSystemSize;
+    case SolveMethod::Auto:
+      return unknowns > (std::isfinite(options.depth) ? options.iterative_above_finite_depth
+                                                      : options.iterative_above_deep);
   }
   return false;
 }

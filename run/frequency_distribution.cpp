@@ -109,6 +109,7 @@ std::string encode_frequency(const panel::FrequencyResult& r, bool with_potentia
   out.put(r.haskind);
   out.put(r.far_field_damping);
   out.put(static_cast<std::uint8_t>(r.solver.method));
+  out.put(static_cast<std::uint8_t>(r.solver.direct_fallback));
   out.put(static_cast<std::uint64_t>(r.solver.iterations.size()));
   for (int it : r.solver.iterations) out.put(static_cast<std::int32_t>(it));
   out.put(r.solver.max_residual);
@@ -135,6 +136,7 @@ panel::FrequencyResult decode_frequency(const std::string& message) {
   r.haskind = in.matrix<std::complex<double>>();
   r.far_field_damping = in.vector<double>();
   r.solver.method = static_cast<panel::SolveMethod>(in.get<std::uint8_t>());
+  r.solver.direct_fallback = in.get<std::uint8_t>() != 0;
   const auto classes_solved = in.get<std::uint64_t>();
   for (std::uint64_t c = 0; c < classes_solved; ++c) r.solver.iterations.push_back(in.get<std::int32_t>());
   r.solver.max_residual = in.get<double>();

@@ -28,7 +28,8 @@
 //                  drift = false (mean drift, far and near field: panel/mean_drift.hpp; WAMIT .8 .9),
 //                  method = "auto" | "direct" | "iterative" (the linear solver: dense LU, or GMRES
 //                  with the near-field preconditioner; auto: iterative above
-//                  panel::kIterativeSystemSize unknowns per symmetry class; panel/solver_options.hpp)
+//                  panel::kIterativeSystemSizeDeep / ...FiniteDepth unknowns per symmetry class,
+//                  the LU for a frequency whose GMRES stalls; panel/solver_options.hpp)
 //   [[bodies]]     several bodies solved together instead of [mesh], [mass], [damping] external
 //                  and quadratic, and [stiffness] (below); [damping] may keep wave_amplitude
 //   [[connections]] linear springs and dampers between two bodies (rao/body_connections.hpp)

@@ -586,8 +586,8 @@ std::string solver_report_text(const RunResult::FrequencySolverReport& report) {
   text.precision(6);
   text << "omega = " << report.omega << " rad/s: " << panel::to_string(s.method);
   text.precision(3);
-  if (s.method == panel::SolveMethod::Iterative) {
-    text << ", GMRES iterations";
+  if (s.method == panel::SolveMethod::Iterative || s.direct_fallback) {
+    text << (s.direct_fallback ? " after GMRES did not converge: iterations" : ", GMRES iterations");
     for (int it : s.iterations) text << ' ' << it;
     text << " (per symmetry class), largest residual " << s.max_residual;
   }

@@ -70,8 +70,11 @@ TEST(CompressedIterativeSolver, TheChoiceAndItsOptions) {
   EXPECT_TRUE(uses_compressed_operators(options, kCompressedSystemSize + 1));
   options.method = SolveMethod::Direct;
   EXPECT_FALSE(uses_compressed_operators(options, 100 * kCompressedSystemSize));
-  options.method = SolveMethod::Auto;  // iterative above kIterativeSystemSize, then compressed
-  EXPECT_TRUE(uses_compressed_operators(options, kIterativeSystemSize + 1));
+  options.method = SolveMethod::Auto;  // iterative above kIterativeSystemSizeDeep, then compressed
+  EXPECT_TRUE(uses_compressed_operators(options, kIterativeSystemSizeDeep + 1));
+  EXPECT_FALSE(uses_compressed_operators(options, kIterativeSystemSizeDeep));
+  options.depth = 0.82;
+  EXPECT_TRUE(uses_compressed_operators(options, kIterativeSystemSizeFiniteDepth + 1));
   SolverOptions bad;
   bad.compression_tolerance = 0.0;
   EXPECT_THROW(bad.validate(), InputError);

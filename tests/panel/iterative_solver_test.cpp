@@ -170,6 +170,62 @@ TEST(IterativeSolver, AFrequencyThatDoesNotConvergeIsAFailedFrequencyWithItsReas
   EXPECT_NE(sweep.failed[0].reason.find("after 2 GMRES iterations"), std::string::npos);
 }
 
+// The automatic method (SolveMethod::Auto) where GMRES cannot converge (at most 2 steps to 1e-14
+// here; in practice a frequency beyond the mesh's resolution): the frequency is solved by the
+// dense LU instead, and gives what the direct method gives (the right-hand sides of the class
+// that fell back come from the operator's assembly: within 1e-9 of the direct run's largest
+// entry), and says so in its report and in the sweep; the explicit iterative method still fails
+// (above); without the memory for the dense matrices the automatic one fails as well.
+TEST(IterativeSolver, TheAutomaticMethodSolvesAFrequencyWhoseGmresDoesNotConvergeByTheDenseLu) {
+  const meshes::Mesh quarter = meshes::read_gdf(kData + "01_hemisphere_R1_deep_quarter/sphere.GDF");
+  SolverOptions options;
+  options.rho = 1.0;
+  options.g = 1.0;
+  options.method = SolveMethod::Auto;
+  options.iterative_above_deep = 0;  // Auto takes GMRES at this size
+  options.iterative_tolerance = 1e-14;
+  options.iterative_max_iterations = 2;
+  const BoundarySurface surface = build_boundary_surface(quarter, options);
+  SolverOptions direct_options = options;
+  direct_options.method = SolveMethod::Direct;
+  const std::vector<double> headings{0.0, 45.0};
+  const FrequencyResult direct = solve_frequency(surface, 1.5, headings, direct_options);
+  for (long compressed_above : {0L, 1000000L}) {  // on compressed and on dense operators
+    options.compressed_above = compressed_above;
+    const std::string what = "compressed above " + std::to_string(compressed_above);
+    const FrequencyResult solved = solve_frequency(surface, 1.5, headings, options);
+    EXPECT_TRUE(solved.solver.direct_fallback) << what;
+    EXPECT_EQ(solved.solver.method, SolveMethod::Direct) << what;
+    ASSERT_FALSE(solved.solver.iterations.empty()) << what;  // the class that did not converge
+    EXPECT_EQ(solved.solver.iterations.front(), 2) << what;
+    EXPECT_GT(solved.solver.max_residual, options.iterative_tolerance) << what;
+    const auto real = [](const Eigen::MatrixXd& m) { return m.cast<std::complex<double>>().eval(); };
+    EXPECT_LT(relative_difference(real(solved.added_mass), real(direct.added_mass)), 1e-9) << what;
+    EXPECT_LT(relative_difference(real(solved.damping), real(direct.damping)), 1e-9) << what;
+    EXPECT_LT(relative_difference(solved.excitation, direct.excitation), 1e-9) << what;
+    const Eigen::MatrixXd a0 = limit_added_mass(surface, GreenFunctionChoice::Kind::ZeroFrequency, options);
+    const Eigen::MatrixXd a0_direct =
+        limit_added_mass(surface, GreenFunctionChoice::Kind::ZeroFrequency, direct_options);
+    EXPECT_LT((a0 - a0_direct).cwiseAbs().maxCoeff() / a0_direct.cwiseAbs().maxCoeff(), 1e-9) << what;
+  }
+  SweepRequest request;
+  request.omega = {1.5};
+  request.headings_deg = headings;
+  request.zero_frequency_limit = request.infinite_frequency_limit = false;
+  const SweepResult sweep = solve_sweep(surface, request, options);
+  ASSERT_EQ(sweep.solved.size(), 1u);
+  EXPECT_TRUE(sweep.failed.empty());
+  EXPECT_TRUE(sweep.solved.front().solver.direct_fallback);
+  options.compressed_above = 0;
+  options.memory_limit_bytes = 1.0;  // no room for the dense matrices
+  try {
+    solve_frequency(surface, 1.5, headings, options);
+    FAIL() << "no error without the memory for the dense fallback";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SolverOptions, MethodNamesAndTheAutomaticChoice) {
   for (SolveMethod m : {SolveMethod::Direct, SolveMethod::Iterative, SolveMethod::Auto}) {
     EXPECT_EQ(solve_method_from_string(to_string(m)), m);
@@ -183,8 +239,20 @@ TEST(SolverOptions, MethodNamesAndTheAutomaticChoice) {
   }
   SolverOptions options;
   EXPECT_EQ(options.method, SolveMethod::Auto);
-  EXPECT_FALSE(solves_iteratively(options, kIterativeSystemSize));
-  EXPECT_TRUE(solves_iteratively(options, kIterativeSystemSize + 1));
+  EXPECT_FALSE(solves_iteratively(options, kIterativeSystemSizeDeep));  // deep water
+  EXPECT_TRUE(solves_iteratively(options, kIterativeSystemSizeDeep + 1));
+  options.depth = 0.82;  // finite depth: GMRES from fewer unknowns
+  EXPECT_LT(kIterativeSystemSizeFiniteDepth, kIterativeSystemSizeDeep);
+  EXPECT_FALSE(solves_iteratively(options, kIterativeSystemSizeFiniteDepth));
+  EXPECT_TRUE(solves_iteratively(options, kIterativeSystemSizeFiniteDepth + 1));
+  options.method = SolveMethod::Direct;
+  EXPECT_FALSE(solves_iteratively(options, 100 * kIterativeSystemSizeDeep));
+  for (long SolverOptions::*bound :
+       {&SolverOptions::iterative_above_deep, &SolverOptions::iterative_above_finite_depth}) {
+    SolverOptions bad;
+    bad.*bound = -1;
+    EXPECT_THROW(bad.validate(), InputError);
+  }
   options.method = SolveMethod::Iterative;
   EXPECT_TRUE(solves_iteratively(options, 10));
   options.iterative_tolerance = 0.5;
