@@ -47,7 +47,7 @@ seeds_of() {
     fnames_wam) echo $wamit/*/fnames.wam ;;
     run_file) echo cases/esso-osaka/run.toml cases/esso-osaka/convergence.toml \
                    cases/esso-osaka/wake-headings.toml $data/runs/*.toml $data/tanker/tanker.toml ;;
-    simulation_file) echo $data/timedomain/*.toml ;;
+    simulation_file) echo $data/timedomain/*.toml $seeds/simulation_file/* ;;
     experiment_toml) echo tests/fuzz/fixtures/experiment/experiment.toml ;;
     experiment_csv) echo tests/fuzz/fixtures/experiment/*/*.csv ;;
     synthesis_spec) echo $seeds/synthesis_spec/* cases/synthetic/*.toml cases/esso-osaka/seed-synthesis.toml ;;
