@@ -458,10 +458,13 @@ RetardationFunctions compute_retardation(const rao::HydroDatabase& table, const 
       const auto [i, j] = result.pairs[p];
       double mean_added_mass = 0.0;
       for (std::size_t k = upper; k < n; ++k) mean_added_mass += added_mass[k](i, j) / static_cast<double>(n - upper);
-      // The miss of Ogilvie's estimate against the row with exponent x: increasing in x.
+      // The miss of Ogilvie's estimate against the row with exponent x: increasing in x. (The
+      // row's entry is read outside: a lambda may not name a structured binding before C++20's
+      // P1091, which clang implements from version 16 only.)
+      const double row_ij = row(i, j);
       const auto miss = [&](double x) {
         fill_column(p, x);
-        return mean_added_mass + g.dot(result.damping.col(static_cast<Eigen::Index>(p))) - row(i, j);
+        return mean_added_mass + g.dot(result.damping.col(static_cast<Eigen::Index>(p))) - row_ij;
       };
       double low = kLowestTailExponent, high = kHighestTailExponent;
       const double miss_low = miss(low), miss_high = miss(high);
