@@ -45,6 +45,10 @@ find_package(assimp REQUIRED)
 set(BLA_VENDOR OpenBLAS)
 find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
+# A sweep's checkpoint (core/record_file.hpp, run/sweep_checkpoint.hpp): zlib's CRC-32 for its
+# records, OpenSSL's SHA-256 for the fingerprint of the run it belongs to.
+find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # UMFPACK (SuiteSparse, Debian's libsuitesparse-dev: no CMake or pkg-config file there), the
 # sparse LU of the iterative solver's near-field preconditioner (panel/), through Eigen's
 # UmfPackSupport.

@@ -8,8 +8,10 @@
 namespace hydrobem {
 
 // `done` of `total` steps after `elapsed_s` seconds; the remaining time is extrapolated from the
-// mean time per step so far (0 before the first step is done).
+// mean time per step so far (0 before the first step is done). `resumed` of the `done` steps were
+// not solved now but taken from an interrupted run's checkpoint (run/sweep_checkpoint.hpp): they
+// are named, "frequency 14 of 35 (10 resumed)", and the mean is of the others.
 std::string progress_text(const std::string& label, std::size_t done, std::size_t total,
-                          double elapsed_s);
+                          double elapsed_s, std::size_t resumed = 0);
 
 }  // namespace hydrobem

@@ -180,7 +180,7 @@ void bind_solve(py::module_& module) {
       },
       py::arg("progress"));
   module.def("progress_text", &progress_text, py::arg("label"), py::arg("done"), py::arg("total"),
-             py::arg("elapsed_s"));
+             py::arg("elapsed_s"), py::arg("resumed") = 0);
 }
 
 }  // namespace hydrobem::python

@@ -3,4 +3,5 @@
 # May use: core, meshes, panel, rao.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 hydrobem_add_library(run SOURCES ${sources}
-  DEPS hydrobem::core hydrobem::meshes hydrobem::panel hydrobem::rao Eigen3::Eigen)
+  DEPS hydrobem::core hydrobem::meshes hydrobem::panel hydrobem::rao Eigen3::Eigen
+       OpenSSL::Crypto)

@@ -9,6 +9,7 @@ packages=(
   libassimp-dev libtomlplusplus-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfftw3-dev nlohmann-json3-dev libnetcdf-dev
+  zlib1g-dev libssl-dev   # a sweep's checkpoint: CRC-32 of its records, SHA-256 of its run
   libsuitesparse-dev   # UMFPACK: the iterative solver's near-field preconditioner (panel/)
   python3-xarray python3-netcdf4   # our NetCDF files as xarray users see them; the Python module
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib  # python/, its tests, examples

@@ -19,5 +19,14 @@ TEST(ProgressText, SaysNothingRemainsBeforeTheFirstStep) {
             "frequency 0 of 10, elapsed 0.5 s, remaining 0.0 s");
 }
 
+// Steps taken from a checkpoint are counted and named, but the mean step is of the others: 4
+// solved in 8 s leave 6 steps of 2 s.
+TEST(ProgressText, CountsResumedStepsButExtrapolatesFromTheSolvedOnes) {
+  EXPECT_EQ(progress_text("frequency", 14, 20, 8.0, 10),
+            "frequency 14 of 20 (10 resumed), elapsed 8.0 s, remaining 12.0 s");
+  EXPECT_EQ(progress_text("frequency", 10, 20, 0.1, 10),
+            "frequency 10 of 20 (10 resumed), elapsed 0.1 s, remaining 0.0 s");
+}
+
 }  // namespace
 }  // namespace hydrobem
