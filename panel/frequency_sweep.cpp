@@ -66,6 +66,11 @@ bool single_threaded_systems(const BoundarySurface& surface, const SolverOptions
   return static_cast<long>(surface.unknowns()) <= kConcurrentSystemSize;
 }
 
+SweepThreads sweep_threads(const BoundarySurface& surface, const SolverOptions& options) {
+  if (single_threaded_systems(surface, options)) return {};
+  return {omp_get_max_threads(), openblas_get_num_threads()};
+}
+
 int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& options,
                            std::size_t units) {
   if (!single_threaded_systems(surface, options)) return 1;
@@ -80,7 +85,7 @@ int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& 
 
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
                         const SolverOptions& options, const SweepProgress& progress,
-                        const Cancellation* cancel) {
+                        const Cancellation* cancel, const SweepUnitDone& unit_done) {
   options.validate();
   check_memory(surface, options);
   // The steps: A(0) and A(inf) when asked for, then the frequencies. In finite depth the limits
@@ -118,7 +123,8 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
     const auto first = static_cast<std::size_t>(
         unit < limit_count ? unit : limit_count + (unit - limit_count) * static_cast<long>(chain));
     const std::size_t end = unit < limit_count ? first + 1 : std::min(first + chain, total);
-    for (std::size_t step = first; step < end; ++step) {
+    std::size_t step = first;
+    for (; step < end; ++step) {
       Outcome& outcome = outcomes[step];
       if (stop || (cancel && cancel->requested())) break;
       outcome.started = true;
@@ -162,6 +168,31 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
         step_done();
       } catch (...) {
         if (!outcome.error) outcome.error = std::current_exception();
+        stop = true;
+      }
+    }
+    const bool whole = step == end && std::none_of(outcomes.begin() + static_cast<long>(first),
+                                                   outcomes.begin() + static_cast<long>(end),
+                                                   [](const Outcome& o) { return bool(o.error); });
+    if (unit_done && whole) {
+      SweepResult part;
+      for (std::size_t s = first; s < end; ++s) {
+        const Outcome& o = outcomes[s];
+        if (o.limit) {
+          (limits[s] == GreenFunctionChoice::Kind::ZeroFrequency ? part.added_mass_zero
+                                                                 : part.added_mass_infinite) = *o.limit;
+        }
+        if (o.solved) part.solved.push_back(*o.solved);
+        if (o.failed) part.failed.push_back(*o.failed);
+      }
+      // A section of its own: a caller's slow write (a checkpoint flushed to the disk) does not
+      // hold up the other threads' progress.
+#pragma omp critical(hydrobem_sweep_unit_done)
+      try {
+        unit_done(static_cast<std::size_t>(unit), part);
+      } catch (...) {
+        Outcome& last = outcomes[end - 1];
+        if (!last.error) last.error = std::current_exception();
         stop = true;
       }
     }

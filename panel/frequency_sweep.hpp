@@ -73,13 +73,20 @@ struct SweepResult {
 // Called after each step with (steps done, steps in all); steps are the frequencies and limits.
 using SweepProgress = std::function<void(std::size_t done, std::size_t total)>;
 
+// Called once a unit is finished (each limit, then each warm-start chain: `unit` counts them in
+// that order, from 0) with what its steps gave: its limit, or its chain's solved and failed
+// frequencies (as SweepResult holds them). A unit cut short by a cancellation or an error is not
+// reported. For a caller that keeps the finished units as they come (run/sweep_checkpoint.hpp).
+using SweepUnitDone = std::function<void(std::size_t unit, const SweepResult& part)>;
+
 // With `cancel`, it is asked before each step (the limits, then each frequency: a frequency
 // already started is finished); once requested, the sweep throws Cancelled with the number of
 // frequencies of request.omega finished and their total. `progress` is called from one thread at
-// a time.
+// a time, and so is `unit_done` (the two may run at once); what they throw stops the sweep (no
+// further step is started) and is thrown by it.
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
                         const SolverOptions& options, const SweepProgress& progress = {},
-                        const Cancellation* cancel = nullptr);
+                        const Cancellation* cancel = nullptr, const SweepUnitDone& unit_done = {});
 
 // The frequencies per warm-start chain for this surface and these options: kWarmStartChain
 // when its frequencies' systems are solved iteratively, else 1 (the direct method has no start
@@ -93,6 +100,15 @@ std::optional<std::size_t> warm_start_source(std::size_t frequency, std::size_t 
 // True when solve_sweep solves each system of this surface on one thread (OpenMP and OpenBLAS):
 // small systems by default (kConcurrentSystemSize), or options.concurrent_frequencies > 1.
 bool single_threaded_systems(const BoundarySurface& surface, const SolverOptions& options);
+
+// The threads whose count a sweep's numbers depend on: one of each for small systems (each solved
+// on one thread: single_threaded_systems), else the process's OpenMP threads and OpenBLAS's
+// (OpenBLAS's threaded LU and products round differently by thread count).
+struct SweepThreads {
+  int openmp = 1;
+  int blas = 1;
+};
+SweepThreads sweep_threads(const BoundarySurface& surface, const SolverOptions& options);
 
 // How many units (limits and warm-start chains) solve_sweep solves at once for this surface,
 // these options and `units` units.
