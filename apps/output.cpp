@@ -23,13 +23,18 @@ void Progress::update(std::size_t done) {
   if (!enabled_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::fprintf(stderr, "\r%s   ", progress_text(label_, done, total_, elapsed).c_str());
+  std::fprintf(stderr, "\r%s   ", progress_text(label_, done, total_, elapsed, resumed_).c_str());
   std::fflush(stderr);
 }
 
 void Progress::update(std::size_t done, std::size_t total) {
   total_ = total;
   update(done);
+}
+
+void Progress::update(std::size_t done, std::size_t total, std::size_t resumed) {
+  resumed_ = resumed;
+  update(done, total);
 }
 
 void Progress::finish() {

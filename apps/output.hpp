@@ -22,11 +22,14 @@ class Progress {
   Progress(std::string label, std::size_t total, bool enabled);
   void update(std::size_t done);  // done = steps finished so far
   void update(std::size_t done, std::size_t total);  // ... of `total` steps now
+  // ... `resumed` of them from a checkpoint (core/progress_text.hpp)
+  void update(std::size_t done, std::size_t total, std::size_t resumed);
   void finish();
 
  private:
   std::string label_;
   std::size_t total_;
+  std::size_t resumed_ = 0;
   bool enabled_;
   std::chrono::steady_clock::time_point start_;
 };

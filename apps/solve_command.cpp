@@ -1,4 +1,4 @@
-// `hydrobem solve RUN [--quiet] [--json] [-o DIR]`: one run from a TOML run file
+// `hydrobem solve RUN [--quiet] [--json] [-o DIR] [--resume]`: one run from a TOML run file
 // (run/run_file.hpp) or from an unchanged WAMIT input set (case.pot or fnames.wam,
 // run/run_from_wamit.hpp), through run/run_pipeline.hpp, then a summary. Under an MPI launcher
 // the ranks share the frequencies (run/frequency_distribution.hpp) and rank 0 alone prints and
@@ -14,6 +14,9 @@
 // 1 bad input, nothing solved or an implausible result (main.cpp), no file written; 130 / 143
 // interrupted by SIGINT / SIGTERM (apps/interruption.hpp): it stops after the frequency under
 // way, says how many were finished, and writes nothing, so earlier files stay as they were.
+// One process keeps the sweep's finished units in <folder>/<prefix>.checkpoint as they finish
+// (run/sweep_checkpoint.hpp, with its policy); --resume takes them back and solves the rest, and
+// the checkpoint is removed once the files are written. Not under mpirun (--resume refused).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,6 +32,7 @@
 #include "run/run_file.hpp"
 #include "run/run_from_wamit.hpp"
 #include "run/run_pipeline.hpp"
+#include "run/sweep_checkpoint.hpp"
 #include "core/cancellation.hpp"
 #include "core/error.hpp"
 #include "core/process_group.hpp"
@@ -49,7 +53,14 @@ struct SolveArguments {
   std::string output;
   bool quiet = false;
   bool json = false;
+  bool resume = false;
 };
+
+// The command that goes on from a checkpoint: this one with --resume.
+std::string resume_command(const SolveArguments& args) {
+  return "hydrobem solve " + args.run + (args.output.empty() ? "" : " -o " + args.output) +
+         " --resume";
+}
 
 // The RAO line of the summary: not computed when the .frc's IOPTN(4) = 0.
 std::string rao_text(const RunSpec& spec, const RunResult& r) {
@@ -91,7 +102,8 @@ std::string failures_text(const RunResult& r) {
 }
 
 nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
-                            const std::vector<std::filesystem::path>& files, double wall) {
+                            const std::vector<std::filesystem::path>& files, double wall,
+                            const run::SweepCheckpoint* checkpoint) {
   const auto& db = r.database;
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& f : r.failed) failed.push_back({{"omega", f.omega}, {"reason", f.reason}});
@@ -143,6 +155,8 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
                      {"g", spec.g},
                      {"frequencies", spec.omega.size()},
                      {"solved", db.frequency_count()},
+                     {"resumed_steps", checkpoint ? checkpoint->resumed_steps() : 0},
+                     {"resumed_frequencies", checkpoint ? checkpoint->resumed_frequencies() : 0},
                      {"failed", failed},
                      {"solver", solver},
                      {"headings", spec.headings_deg},
@@ -161,7 +175,8 @@ nlohmann::json summary_json(const RunSpec& spec, const RunResult& r,
 }
 
 void print_summary(const RunSpec& spec, const RunResult& r,
-                   const std::vector<std::filesystem::path>& files, double wall) {
+                   const std::vector<std::filesystem::path>& files, double wall,
+                   const run::SweepCheckpoint* checkpoint) {
   const auto& db = r.database;
   std::printf("hydrobem solve %s%s%s\n", spec.source.string().c_str(),
               spec.title.empty() ? "" : ": ", spec.title.c_str());
@@ -177,6 +192,12 @@ void print_summary(const RunSpec& spec, const RunResult& r,
   }
   std::printf("  frequencies  %zu of %zu solved, omega %.4g to %.4g rad/s\n", db.frequency_count(),
               spec.omega.size(), spec.omega.front(), spec.omega.back());
+  if (checkpoint && checkpoint->resumed_steps() > 0) {
+    std::printf("  resumed      %zu frequencies and %zu limits from %s\n",
+                checkpoint->resumed_frequencies(),
+                checkpoint->resumed_steps() - checkpoint->resumed_frequencies(),
+                checkpoint->path().filename().string().c_str());
+  }
   std::printf("  headings     %zu (%g to %g deg)\n", spec.headings_deg.size(),
               spec.headings_deg.front(), spec.headings_deg.back());
   std::printf("  solver       %s\n", solver_text(r).c_str());
@@ -211,6 +232,15 @@ void run_solve(const SolveArguments& args, const ProcessGroup& processes) {
     error = std::current_exception();
   }
   throw_errors_together(processes, error);
+  // One process keeps a checkpoint; ranks do not (each would need its own, beside rank 0's files).
+  std::optional<run::SweepCheckpoint> checkpoint;
+  if (processes.size() == 1) {
+    checkpoint.emplace(run::checkpoint_path(spec), args.resume);
+  } else if (args.resume) {
+    throw InputError("", 0, "--resume",
+                     "a checkpoint is kept by one process only, not under mpirun: resume the run "
+                     "in one process, or leave --resume out");
+  }
   // The sweep's steps: every frequency, and omega = 0 and infinity when the limits are wanted;
   // of them, this process's share (all of them in one process), as the sweep counts them.
   Progress progress(processes.size() > 1 ? "rank 0's frequency" : "frequency",
@@ -220,8 +250,11 @@ void run_solve(const SolveArguments& args, const ProcessGroup& processes) {
   std::optional<RunResult> solved;
   try {
     solved = run_case(
-        spec, processes, [&](std::size_t done, std::size_t total) { progress.update(done, total); },
-        &interruption.cancellation());
+        spec, processes,
+        [&](std::size_t done, std::size_t total) {
+          progress.update(done, total, checkpoint ? checkpoint->resumed_steps() : 0);
+        },
+        &interruption.cancellation(), checkpoint ? &*checkpoint : nullptr);
   } catch (const Cancelled& c) {
     progress.finish();
     if (!root) throw CLI::RuntimeError(interruption.exit_code());
@@ -230,23 +263,39 @@ void run_solve(const SolveArguments& args, const ProcessGroup& processes) {
                  "the files in %s are as they were\n",
                  interruption.signal() ? interruption.signal_name() : "a signal to another rank",
                  c.done(), c.total(), spec.output_folder.string().c_str());
+    if (checkpoint) {
+      std::fprintf(stderr,
+                   "hydrobem: %zu of the %zu frequencies and %zu limits are kept in %s; `%s` goes "
+                   "on from there\n",
+                   checkpoint->kept_frequencies(), c.total(), checkpoint->kept_limits(),
+                   checkpoint->path().string().c_str(), resume_command(args).c_str());
+    }
     throw CLI::RuntimeError(interruption.signal() ? interruption.exit_code() : 1);
+  } catch (...) {
+    // Refused after a whole sweep (the plausibility guards): solving again would refuse again.
+    if (checkpoint && checkpoint->complete()) checkpoint->remove();
+    throw;
   }
   progress.finish();
   if (!solved) return;  // not rank 0: its share went to rank 0
   const RunResult& result = *solved;
   for (const auto& w : result.warnings) print_warning(w);
   if (result.database.frequency_count() == 0) {
+    if (checkpoint) checkpoint->remove();  // every frequency failed: so would they again
     throw NumericalError("no frequency could be solved, so no file was written; " +
                          failures_text(result));
   }
   const auto files = write_outputs(spec, result);
+  if (checkpoint) {
+    if (auto problem = checkpoint->remove()) print_warning(*problem);
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const run::SweepCheckpoint* kept = checkpoint ? &*checkpoint : nullptr;
   if (args.json) {
-    print_json(summary_json(spec, result, files, wall));
+    print_json(summary_json(spec, result, files, wall, kept));
   } else {
-    print_summary(spec, result, files, wall);
+    print_summary(spec, result, files, wall, kept);
   }
   if (!result.failed.empty()) print_warning(failures_text(result));
   for (const auto& f : result.raos.failures) print_warning("RAO at " + f.describe());
@@ -282,6 +331,10 @@ void add_solve_command(CLI::App& app) {
                   "hydrobem/ beside the .pot)");
   cmd->add_flag("--quiet", args.quiet, "No progress line");
   cmd->add_flag("--json", args.json, "Print the summary as one JSON object on stdout");
+  cmd->add_flag("--resume", args.resume,
+                "Go on from the checkpoint an interrupted run left (<folder>/<prefix>.checkpoint): "
+                "its finished frequencies are taken back, the rest solved; without a checkpoint, "
+                "the whole run");
   cmd->callback([] { run_solve(args); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <exception>
 
 #include "core/byte_message.hpp"
@@ -60,6 +61,18 @@ DecodedShare decode_share(const std::string& message) {
 std::size_t sweep_steps(const panel::SweepRequest& request) {
   return (request.zero_frequency_limit ? 1 : 0) + (request.infinite_frequency_limit ? 1 : 0) +
          request.omega.size();
+}
+
+std::size_t sweep_units(const panel::SweepRequest& request, std::size_t chain) {
+  HYDROBEM_VERIFY(chain > 0, "warm-start chains of 0 frequencies");
+  return sweep_steps(request) - request.omega.size() + (request.omega.size() + chain - 1) / chain;
+}
+
+panel::SweepRequest unit_of(const panel::SweepRequest& request, std::size_t chain,
+                            std::size_t unit) {
+  const std::size_t units = sweep_units(request, chain);
+  HYDROBEM_VERIFY(unit < units, "unit " << unit << " of " << units);
+  return share_of(request, chain, static_cast<int>(unit), static_cast<int>(units));
 }
 
 std::vector<std::size_t> steps_of_rank(const panel::SweepRequest& request, std::size_t chain,
@@ -134,7 +147,9 @@ panel::FrequencyResult decode_frequency(const std::string& message) {
   r.scattering = in.matrix<std::complex<double>>();
   r.haskind = in.matrix<std::complex<double>>();
   r.far_field_damping = in.vector<double>();
-  r.solver.method = static_cast<panel::SolveMethod>(in.get<std::uint8_t>());
+  const auto method = in.get<std::uint8_t>();
+  HYDROBEM_VERIFY(method <= static_cast<std::uint8_t>(panel::SolveMethod::Auto), "method " << int(method));
+  r.solver.method = static_cast<panel::SolveMethod>(method);
   const auto classes_solved = in.get<std::uint64_t>();
   for (std::uint64_t c = 0; c < classes_solved; ++c) r.solver.iterations.push_back(in.get<std::int32_t>());
   r.solver.max_residual = in.get<double>();
@@ -179,6 +194,30 @@ std::string encode_share(const panel::SweepRequest& share, const panel::SweepRes
   HYDROBEM_VERIFY(s == solved.solved.size() && f == solved.failed.size(),
                   "the sweep returned frequencies its share did not ask for");
   return out.bytes();
+}
+
+panel::SweepResult decode_share(const panel::SweepRequest& share, const std::string& message) {
+  DecodedShare decoded = decode_share(message);
+  const std::size_t limits = sweep_steps(share) - share.omega.size();
+  HYDROBEM_VERIFY(decoded.limits.size() == limits && decoded.solved.size() == share.omega.size(),
+                  "a message of " << decoded.limits.size() << " limits and "
+                                  << decoded.solved.size() << " frequencies for a share of "
+                                  << limits << " and " << share.omega.size());
+  panel::SweepResult result;
+  std::size_t next = 0;
+  if (share.zero_frequency_limit) result.added_mass_zero = std::move(decoded.limits[next++]);
+  if (share.infinite_frequency_limit) result.added_mass_infinite = std::move(decoded.limits[next]);
+  for (std::size_t k = 0; k < share.omega.size(); ++k) {
+    const double omega = decoded.solved[k] ? decoded.solved[k]->omega : decoded.failed[k]->omega;
+    HYDROBEM_VERIFY(std::memcmp(&omega, &share.omega[k], sizeof omega) == 0,
+                    "frequency " << k << " is omega = " << omega << ", not " << share.omega[k]);
+    if (decoded.solved[k]) {
+      result.solved.push_back(std::move(*decoded.solved[k]));
+    } else {
+      result.failed.push_back(std::move(*decoded.failed[k]));
+    }
+  }
+  return result;
 }
 
 panel::SweepResult merge_shares(const panel::SweepRequest& request, std::size_t chain,

@@ -32,6 +32,14 @@ namespace hydrobem::run {
 // The steps of `request`: its limits, then its frequencies.
 std::size_t sweep_steps(const panel::SweepRequest& request);
 
+// The units of `request` in warm-start chains of `chain`: its limits, then its chains.
+std::size_t sweep_units(const panel::SweepRequest& request, std::size_t chain);
+
+// Unit `unit` of `request` (0 .. sweep_units - 1) as a request of its own: one limit, or one
+// chain of frequencies, with all the headings (share_of with one unit per rank).
+panel::SweepRequest unit_of(const panel::SweepRequest& request, std::size_t chain,
+                            std::size_t unit);
+
 // The steps (0 .. sweep_steps(request) - 1) that rank `rank` of `ranks` solves, in increasing
 // order, when the frequencies go in warm-start chains of `chain` (panel::warm_start_chain).
 std::vector<std::size_t> steps_of_rank(const panel::SweepRequest& request, std::size_t chain,
@@ -48,6 +56,11 @@ panel::SweepRequest share_of(const panel::SweepRequest& request, std::size_t cha
 // `with_potentials`.
 std::string encode_share(const panel::SweepRequest& share, const panel::SweepResult& solved,
                          bool with_potentials);
+
+// What encode_share(share, solved, ...) encoded, back: its limits as `share` asks for them, its
+// solved and failed frequencies in order. An internal error (HYDROBEM_VERIFY) for a message that
+// is not one, or not of `share` (other limits, other frequencies, to the bit).
+panel::SweepResult decode_share(const panel::SweepRequest& share, const std::string& message);
 
 // Rank 0's whole sweep from every rank's message (rank order; each encode_share or, for a rank
 // whose share threw, encode_error): what panel::solve_sweep(request) returns. Throws the error

@@ -542,7 +542,8 @@ void finish_run(const RunSpec& spec, const PreparedRun& run, const panel::SweepR
 
 std::optional<RunResult> run_case(const RunSpec& spec, const ProcessGroup& processes,
                                   const panel::SweepProgress& progress,
-                                  const Cancellation* cancel) {
+                                  const Cancellation* cancel, SweepCheckpoint* checkpoint) {
+  HYDROBEM_VERIFY(!checkpoint || processes.size() == 1, "a checkpoint of several processes");
   RunResult result;
   std::optional<PreparedRun> run;
   panel::SweepRequest request;
@@ -560,11 +561,16 @@ std::optional<RunResult> run_case(const RunSpec& spec, const ProcessGroup& proce
   }
   throw_errors_together(processes, error);
   const auto start = std::chrono::steady_clock::now();
-  const std::optional<panel::SweepResult> sweep = distributed_sweep(
-      processes, request, panel::warm_start_chain(run->surface, run->options),
-      wants_drift_or_points(spec), [&](const panel::SweepRequest& share) {
-        return panel::solve_sweep(run->surface, share, run->options, progress, cancel);
-      });
+  const std::optional<panel::SweepResult> sweep =
+      checkpoint ? std::optional(checkpointed_sweep(*checkpoint, run->surface, request,
+                                                    run->options, wants_drift_or_points(spec),
+                                                    progress, cancel))
+                 : distributed_sweep(
+                       processes, request, panel::warm_start_chain(run->surface, run->options),
+                       wants_drift_or_points(spec), [&](const panel::SweepRequest& share) {
+                         return panel::solve_sweep(run->surface, share, run->options, progress,
+                                                   cancel);
+                       });
   if (!sweep) return std::nullopt;  // another rank than 0: its share is with rank 0
   result.solve_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -576,8 +582,8 @@ std::optional<RunResult> run_case(const RunSpec& spec, const ProcessGroup& proce
 }
 
 RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress,
-                   const Cancellation* cancel) {
-  return std::move(*run_case(spec, SingleProcess(), progress, cancel));
+                   const Cancellation* cancel, SweepCheckpoint* checkpoint) {
+  return std::move(*run_case(spec, SingleProcess(), progress, cancel, checkpoint));
 }
 
 std::string solver_report_text(const RunResult::FrequencySolverReport& report) {

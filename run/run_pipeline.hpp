@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "run/run_file.hpp"
+#include "run/sweep_checkpoint.hpp"
 #include "core/cancellation.hpp"
 #include "core/process_group.hpp"
 #include "meshes/hydrostatics.hpp"
@@ -84,8 +85,12 @@ struct RunResult {
 // With `cancel` (set on SIGINT or SIGTERM by apps/interruption.hpp, on Ctrl-C by python/), the
 // run stops between frequencies, and once more before the mean drift and field points, throwing
 // Cancelled (core/cancellation.hpp) with the frequencies finished; nothing is written then.
+// With `checkpoint` (run/sweep_checkpoint.hpp: `hydrobem solve`), every finished unit of the
+// sweep is kept in it as it finishes, and the units an interrupted run kept there are taken back
+// instead of solved again (resumed: the same result, bit for bit); `progress` then counts them
+// as done, and Cancelled counts the frequencies kept.
 RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {},
-                   const Cancellation* cancel = nullptr);
+                   const Cancellation* cancel = nullptr, SweepCheckpoint* checkpoint = nullptr);
 
 // The same run spread over the processes of `processes` (`mpirun -n P hydrobem solve`): every
 // process builds the meshes and the surface, solves its share of the frequencies and limits
@@ -93,10 +98,12 @@ RunResult run_case(const RunSpec& spec, const panel::SweepProgress& progress = {
 // guards, RAOs, mean drift, field points), returning what run_case(spec) returns; the other
 // ranks return std::nullopt. `progress` counts the process's own share. An error on any rank,
 // in its preparation or its share, is thrown on rank 0 (the lowest rank's first), a
-// cancellation with the frequencies every rank finished.
+// cancellation with the frequencies every rank finished. A checkpoint is for one process only
+// (an internal error with several).
 std::optional<RunResult> run_case(const RunSpec& spec, const ProcessGroup& processes,
                                   const panel::SweepProgress& progress = {},
-                                  const Cancellation* cancel = nullptr);
+                                  const Cancellation* cancel = nullptr,
+                                  SweepCheckpoint* checkpoint = nullptr);
 
 // One line of a frequency's solver report, as the .out and the summary print it: "omega = 1.2
 // rad/s: iterative, GMRES iterations 14 12 (per symmetry class), largest residual 3.1e-09,

@@ -1,13 +1,16 @@
 #pragma once
-// Runs the hydrobem program in a test and captures what it prints, and gives each test its own
-// scratch folder.
+// Runs the hydrobem program in a test and captures what it prints, gives each test its own
+// scratch folder, and reads back the files a run wrote.
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -47,6 +50,26 @@ inline CommandResult run_hydrobem(const std::string& args, const std::filesystem
   result.out = read_text(out);
   result.err = read_text(err);
   return result;
+}
+
+// The regular files under `folder` (none when it does not exist).
+inline std::vector<std::filesystem::path> files_under(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  if (!std::filesystem::exists(folder)) return files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(folder)) {
+    if (e.is_regular_file()) files.push_back(e.path());
+  }
+  return files;
+}
+
+// The bytes of every file under `folder`, by path.
+inline std::map<std::filesystem::path, std::string> snapshot(const std::filesystem::path& folder) {
+  std::map<std::filesystem::path, std::string> bytes;
+  for (const auto& f : files_under(folder)) {
+    std::ifstream in(f, std::ios::binary);
+    bytes[f] = std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return bytes;
 }
 
 inline std::filesystem::path test_data(const std::string& relative) {

@@ -17,32 +17,13 @@
 #include "core/cancellation.hpp"
 #include "core/error.hpp"
 #include "meshes/generators.hpp"
+#include "tests/apps/identical_sweeps.hpp"
 
 namespace hydrobem::run {
 namespace {
 
-template <class Matrix>
-bool identical(const Matrix& a, const Matrix& b) {
-  return a.rows() == b.rows() && a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(typename Matrix::Scalar) * a.size()) == 0;
-}
-
-void expect_identical(const panel::FrequencyResult& a, const panel::FrequencyResult& b) {
-  const std::string at = " at omega " + std::to_string(a.omega);
-  EXPECT_EQ(std::memcmp(&a.omega, &b.omega, sizeof a.omega), 0) << at;
-  EXPECT_TRUE(identical(a.added_mass, b.added_mass)) << "A" << at;
-  EXPECT_TRUE(identical(a.damping, b.damping)) << "B" << at;
-  EXPECT_TRUE(identical(a.excitation, b.excitation)) << "X" << at;
-  EXPECT_TRUE(identical(a.froude_krylov, b.froude_krylov)) << "Froude-Krylov" << at;
-  EXPECT_TRUE(identical(a.scattering, b.scattering)) << "scattering" << at;
-  EXPECT_TRUE(identical(a.haskind, b.haskind)) << "Haskind" << at;
-  EXPECT_TRUE(identical(a.far_field_damping, b.far_field_damping)) << "far-field B" << at;
-  EXPECT_TRUE(identical(a.radiation_potential, b.radiation_potential)) << "phi_j" << at;
-  ASSERT_EQ(a.diffraction_potential.size(), b.diffraction_potential.size()) << at;
-  for (std::size_t c = 0; c < a.diffraction_potential.size(); ++c) {
-    EXPECT_TRUE(identical(a.diffraction_potential[c], b.diffraction_potential[c])) << "phi_D" << at;
-  }
-}
+using test::expect_identical;
+using test::identical;
 
 panel::SweepRequest frequencies(std::size_t count, bool limits) {
   panel::SweepRequest request;

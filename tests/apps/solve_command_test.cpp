@@ -1,6 +1,7 @@
 // `hydrobem solve` end to end: a small hemisphere run whose WAMIT files read back equal to the
 // database, the WAMIT input set route against the equivalent TOML run and against WAMIT's own
-// tables, a run that fails leaving no file, and an interrupted run leaving the previous files.
+// tables, a run that fails leaving no file, an interrupted run leaving the previous files, and a
+// run killed mid-sweep then resumed from its checkpoint writing the uninterrupted run's files.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -11,11 +12,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <string>
 #include <thread>
 #include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,7 +27,10 @@
 #include "run/run_pipeline.hpp"
 #include "meshes/gdf_io.hpp"
 #include "meshes/generators.hpp"
+#include "core/error.hpp"
+#include "core/record_file.hpp"
 #include "rao/wamit_reader.hpp"
+#include "run/sweep_checkpoint.hpp"
 #include "tests/apps/cli_runner.hpp"
 
 namespace hydrobem::test {
@@ -163,15 +169,6 @@ std::filesystem::path write_hemisphere_run(const std::filesystem::path& folder,
 }
 
 // Every file under `folder` (recursively); none when it does not exist.
-std::vector<std::filesystem::path> files_under(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  if (!std::filesystem::exists(folder)) return files;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(folder)) {
-    if (e.is_regular_file()) files.push_back(e.path());
-  }
-  return files;
-}
-
 TEST(SolveRun, FailingRunLeavesNoOutputFile) {
   const auto folder = scratch_folder();
   // Lifted 5 m out of the water: the mesh check rejects it before anything is solved.
@@ -216,16 +213,6 @@ TEST(SolveRun, InsideOutPanelsStopTheRunWithTheHaskindGuardsNumbers) {
   EXPECT_TRUE(files_under(folder / "results").empty());
 }
 
-// The bytes of every file under `folder`, by path.
-std::map<std::filesystem::path, std::string> snapshot(const std::filesystem::path& folder) {
-  std::map<std::filesystem::path, std::string> bytes;
-  for (const auto& f : files_under(folder)) {
-    std::ifstream in(f, std::ios::binary);
-    bytes[f] = std::string(std::istreambuf_iterator<char>(in), {});
-  }
-  return bytes;
-}
-
 // Whether process `pid` catches `signal_number` yet: its handler installed, as the kernel reports
 // it in /proc/PID/status ("SigCgt", a hexadecimal mask with bit signal_number - 1).
 bool catches(pid_t pid, int signal_number) {
@@ -239,27 +226,36 @@ bool catches(pid_t pid, int signal_number) {
   return false;
 }
 
-// Runs `hydrobem solve --quiet RUN`, sends `signal_number` once the program has installed its
-// handler and `delay` more has passed (a fixed delay from the start failed under the sanitizers,
-// whose start-up is slower: the default action killed the program), and returns its wait status;
-// its stderr goes to `err`. Gives up after a minute without a handler (status -1).
-int interrupted_solve(const std::filesystem::path& run, const std::filesystem::path& err,
-                      int signal_number, std::chrono::milliseconds delay) {
+// Runs `hydrobem solve --quiet RUN ARGS...`, sends `signal_number` once the program has installed
+// its handler, `delay` more has passed (a fixed delay from the start failed under the sanitizers,
+// whose start-up is slower: the default action killed the program) and `ready` holds, and returns
+// its wait status; its stderr goes to `err`. Gives up after a minute without a handler or without
+// `ready` (status -1).
+int interrupted_solve(const std::filesystem::path& run, const std::vector<std::string>& args,
+                      const std::filesystem::path& err, int signal_number,
+                      std::chrono::milliseconds delay,
+                      const std::function<bool()>& ready = [] { return true; }) {
   const pid_t child = fork();
   if (child < 0) return -1;
   if (child == 0) {
     const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) dup2(fd, STDERR_FILENO);
-    const std::string run_text = run.string();
-    execl(HYDROBEM_BINARY, HYDROBEM_BINARY, "solve", "--quiet", run_text.c_str(),
-          static_cast<char*>(nullptr));
+    std::vector<std::string> words = {HYDROBEM_BINARY, "solve", "--quiet", run.string()};
+    words.insert(words.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    execv(HYDROBEM_BINARY, argv.data());
     _exit(127);
   }
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
   while (!catches(child, signal_number) && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  const bool caught = catches(child, signal_number);
+  bool caught = catches(child, signal_number);
   if (caught) std::this_thread::sleep_for(delay);
+  while (caught && !ready() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  caught = caught && ready();
   kill(child, caught ? signal_number : SIGKILL);
   int status = 0;
   waitpid(child, &status, 0);
@@ -279,9 +275,17 @@ std::filesystem::path write_floating_hemisphere_run(const std::filesystem::path&
   return path;
 }
 
-// A run interrupted mid-sweep stops after the frequency under way, says how many it finished,
-// exits with 128 + the signal as shells expect, and leaves the previous run's files byte for
-// byte (no temporary file either).
+// The files under `folder` but the checkpoint, by path.
+std::map<std::filesystem::path, std::string> outputs(const std::filesystem::path& folder) {
+  std::map<std::filesystem::path, std::string> files = snapshot(folder);
+  std::erase_if(files, [](const auto& f) { return f.first.extension() == ".checkpoint"; });
+  return files;
+}
+
+// A run interrupted mid-sweep stops after the frequency under way, says how many it finished and
+// how many it kept in its checkpoint and how to go on, exits with 128 + the signal as shells
+// expect, and leaves the previous run's files byte for byte (no temporary file either). The
+// second run goes on from the first one's checkpoint (--resume) and is stopped in turn.
 TEST(SolveRun, InterruptedRunLeavesThePreviousFilesAndSaysWhatWasDone) {
   const auto folder = scratch_folder();
   const auto good = write_floating_hemisphere_run(folder, 2);
@@ -293,10 +297,12 @@ TEST(SolveRun, InterruptedRunLeavesThePreviousFilesAndSaysWhatWasDone) {
   // milliseconds or more); the signal comes 300 ms after the handler is in place, with the
   // sweep under way.
   const auto run = write_floating_hemisphere_run(folder, 3000);
+  const auto checkpoint = folder / "results" / "run.checkpoint";
   for (const auto& [signal_number, code, name] :
        {std::tuple{SIGINT, 130, "SIGINT"}, std::tuple{SIGTERM, 143, "SIGTERM"}}) {
     const auto err = folder / "stderr.txt";
-    const int status = interrupted_solve(run, err, signal_number, std::chrono::milliseconds(300));
+    const int status = interrupted_solve(run, {"--resume"}, err, signal_number,
+                                         std::chrono::milliseconds(300));
     ASSERT_NE(status, -1) << name << ": the program installed no handler within a minute";
     const std::string message = read_text(err);
     ASSERT_TRUE(WIFEXITED(status)) << name << " killed the run instead of stopping it";
@@ -305,7 +311,83 @@ TEST(SolveRun, InterruptedRunLeavesThePreviousFilesAndSaysWhatWasDone) {
         << message;
     EXPECT_NE(message.find(" of 3000 frequencies; nothing was written"), std::string::npos)
         << message;
-    EXPECT_EQ(snapshot(folder / "results"), before) << "after " << name;
+    EXPECT_NE(message.find(" of the 3000 frequencies and 2 limits are kept in " + checkpoint.string()),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find(" --resume` goes on from there"), std::string::npos) << message;
+    EXPECT_EQ(outputs(folder / "results"), before) << "after " << name;
+    EXPECT_TRUE(std::filesystem::exists(checkpoint));
+  }
+}
+
+// Whether the checkpoint at `path` holds a finished frequency yet: three units after its
+// fingerprint, of which at most two are the limits.
+bool holds_a_frequency(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return false;
+  try {
+    return read_record_file(path, run::kCheckpointMagic).records.size() >= 4;
+  } catch (const InputError&) {
+    return false;  // not all of its magic there yet
+  }
+}
+
+// Killed by SIGTERM mid-sweep (once its checkpoint holds a frequency), the run keeps what it finished;
+// the next run without --resume is refused, so is a changed run file with it; `--resume` solves
+// the rest, its JSON counting the resumed frequencies, writes the files of the uninterrupted run
+// byte for byte and removes the checkpoint.
+TEST(SolveRun, KilledBySigtermThenResumedWritesTheUninterruptedRunsFilesByteForByte) {
+  const auto folder = scratch_folder();
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);  // the dates in the .out and .nc
+  const std::size_t count = 150;
+  const auto run = write_floating_hemisphere_run(folder, count);
+  const auto quoted = "\"" + run.string() + "\"";
+  const auto one = folder / "one", two = folder / "two";
+  ASSERT_EQ(run_hydrobem("solve --quiet " + quoted + " -o \"" + one.string() + "\"", folder).exit_code, 0);
+
+  const auto checkpoint = two / "run.checkpoint";
+  const auto err = folder / "stderr.txt";
+  const int status = interrupted_solve(run, {"-o", two.string()}, err, SIGTERM,
+                                       std::chrono::milliseconds(0),
+                                       [&] { return holds_a_frequency(checkpoint); });
+  ASSERT_NE(status, -1) << "no handler or no frequency kept within a minute";
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 143)
+      << "the run was not stopped mid-sweep: " << read_text(err);
+  EXPECT_NE(read_text(err).find("are kept in " + checkpoint.string()), std::string::npos)
+      << read_text(err);
+  EXPECT_TRUE(outputs(two).empty());
+
+  const CommandResult again = run_hydrobem("solve --quiet " + quoted + " -o \"" + two.string() + "\"", folder);
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(again.err.find(checkpoint.string() + ": an interrupted run left this checkpoint"),
+            std::string::npos)
+      << again.err;
+  std::filesystem::create_directories(folder / "changed");
+  const auto changed = folder / "changed" / "run.toml";
+  std::string text = read_text(run);
+  text.replace(text.find("values = [0]"), 12, "values = [0, 90]");
+  std::ofstream(changed) << text;
+  const CommandResult other = run_hydrobem(
+      "solve --quiet --resume \"" + changed.string() + "\" -o \"" + two.string() + "\"", folder);
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("the run changed since this checkpoint was written"), std::string::npos)
+      << other.err;
+  EXPECT_NE(other.err.find("its headings (then 1, 0 deg; now 2, 0 to 90 deg)"), std::string::npos)
+      << other.err;
+
+  const CommandResult resumed = run_hydrobem(
+      "solve --quiet --json --resume " + quoted + " -o \"" + two.string() + "\"", folder);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto summary = nlohmann::json::parse(resumed.out);
+  EXPECT_GT(summary["resumed_frequencies"].get<std::size_t>(), 0u);
+  EXPECT_LT(summary["resumed_frequencies"].get<std::size_t>(), count);
+  EXPECT_EQ(summary["solved"].get<std::size_t>(), count);
+  EXPECT_FALSE(std::filesystem::exists(checkpoint));
+  const auto a = snapshot(one), b = snapshot(two);
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [path, bytes] : a) {
+    const auto there = two / path.filename();
+    ASSERT_TRUE(b.count(there)) << there;
+    EXPECT_TRUE(b.at(there) == bytes) << path.filename() << " differs";
   }
 }
 
