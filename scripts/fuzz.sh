@@ -6,7 +6,7 @@
 #
 # Harnesses (without the fuzz_ prefix): gdf stl obj ply pnl nemoh wamit_1 wamit_2 wamit_3 wamit_4
 # wamit_hst wamit_mmx wamit_pot wamit_cfg wamit_frc fnames_wam run_file simulation_file
-# experiment_toml experiment_csv synthesis_spec (default: all of them).
+# experiment_toml experiment_csv synthesis_spec checkpoint (default: all of them).
 #
 # Per harness, under build-fuzz/fuzz/NAME/: corpus/ (seeded from tests/data, cases/ and
 # tests/fuzz/seeds, grown by libFuzzer and kept between runs), findings/ (crash-*, timeout-*,
@@ -21,7 +21,7 @@ seconds=${1:-600}
 shift || true
 all=(gdf stl obj ply pnl nemoh wamit_1 wamit_2 wamit_3 wamit_4 wamit_hst wamit_mmx wamit_pot
      wamit_cfg wamit_frc fnames_wam run_file simulation_file experiment_toml experiment_csv
-     synthesis_spec)
+     synthesis_spec checkpoint)
 harnesses=("$@")
 [[ ${#harnesses[@]} -gt 0 ]] || harnesses=("${all[@]}")
 
@@ -51,6 +51,7 @@ seeds_of() {
     experiment_toml) echo tests/fuzz/fixtures/experiment/experiment.toml ;;
     experiment_csv) echo tests/fuzz/fixtures/experiment/*/*.csv ;;
     synthesis_spec) echo $seeds/synthesis_spec/* cases/synthetic/*.toml cases/esso-osaka/seed-synthesis.toml ;;
+    checkpoint) echo $seeds/checkpoint/* ;;
     *) echo "unknown harness $1" >&2; exit 2 ;;
   esac
 }

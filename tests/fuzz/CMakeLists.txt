@@ -37,3 +37,4 @@ hydrobem_add_fuzzer(simulation_file simulation_file_fuzz.cpp DEPS hydrobem::time
 hydrobem_add_fuzzer(experiment_toml experiment_toml_fuzz.cpp DEPS hydrobem::experiments)
 hydrobem_add_fuzzer(experiment_csv experiment_csv_fuzz.cpp DEPS hydrobem::experiments)
 hydrobem_add_fuzzer(synthesis_spec synthesis_spec_fuzz.cpp DEPS hydrobem::diagnosis)
+hydrobem_add_fuzzer(checkpoint checkpoint_fuzz.cpp DEPS hydrobem::run)
