@@ -62,7 +62,9 @@ if [[ $results/esso_osaka_wake.1 -nt $tables_run && $made_from == "$tables_run" 
   step "1/5 tables at 180-270 deg: $results/esso_osaka_wake.* (from $tables_run) are up to date"
 else
   step "1/5 tables at 180-270 deg (hydrobem solve $tables_run)"
-  "$hydrobem" solve $tables_run --quiet
+  # --resume: a run stopped part way (a session's end, Ctrl-C) goes on from its checkpoint when the
+  # script is run again (README, "Commands"); without one it solves the whole run.
+  "$hydrobem" solve $tables_run --quiet --resume
   echo "$tables_run" > $results/esso_osaka_wake.from
 fi
 
