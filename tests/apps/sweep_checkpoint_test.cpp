@@ -1,14 +1,15 @@
-// A sweep's checkpoint (run/sweep_checkpoint.hpp): a sweep cancelled once k units are kept and
-// then resumed equals the uninterrupted sweep bit for bit (the direct method with its limits and
-// the potentials; the iterative method, whose warm-start chains are the units); a resumed run
-// writes the uninterrupted run's files byte for byte; a torn last record is ignored (its unit
-// solved again); a flipped byte in an earlier record, a changed run and a checkpoint found
-// without resuming are refused, each naming the file and what is wrong.
+// A sweep's checkpoint (run/sweep_checkpoint.hpp): a sweep cancelled part way and then resumed
+// equals the uninterrupted sweep bit for bit (the direct method with its limits and the
+// potentials; the iterative method, whose warm-start chains are the units); a resumed run (a run
+// file, and a WAMIT input set) writes the uninterrupted run's files byte for byte; a torn last
+// record is ignored (its unit solved again); a flipped byte in an earlier record, a changed run
+// and a checkpoint found without resuming are refused, each naming the file and what is wrong.
 #include "run/sweep_checkpoint.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 
@@ -19,6 +20,7 @@
 #include "core/record_file.hpp"
 #include "meshes/generators.hpp"
 #include "run/frequency_distribution.hpp"
+#include "run/run_from_wamit.hpp"
 #include "run/run_pipeline.hpp"
 #include "tests/apps/cli_runner.hpp"
 #include "tests/apps/identical_sweeps.hpp"
@@ -226,21 +228,19 @@ TEST(SweepCheckpoint, ACheckpointFoundWithoutResumingIsRefused) {
   EXPECT_EQ(bytes_of(path), before);
 }
 
-// A run file through run_case and write_outputs: interrupted after `steps` steps (at least `kept`
-// of them then kept in whole units), resumed, written; against the same run uninterrupted, every file the same byte for byte, and the
+// A run through run_case and write_outputs (`spec_for` gives it with an output folder):
+// interrupted after `steps` steps (at least `kept` of them then kept in whole units), resumed,
+// written; against the same run uninterrupted, every file the same byte for byte, and the
 // checkpoint removed after the files are written.
-void expect_resumed_run_writes_the_same_files(const std::string& run_text, std::size_t steps,
-                                              std::size_t kept) {
-  const auto folder = scratch_folder();
+void expect_resumed_run_writes_the_same_files(
+    const std::function<RunSpec(const std::filesystem::path& output)>& spec_for,
+    const std::filesystem::path& folder, std::size_t steps, std::size_t kept) {
   ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);  // the dates in the .out and .nc
-  const auto run = folder / "run.toml";
-  std::ofstream(run) << run_text;
-  RunSpec spec = read_run_file(run);
-  spec.output_folder = folder / "uninterrupted";
+  RunSpec spec = spec_for(folder / "uninterrupted");
   const std::vector<std::filesystem::path> files = write_outputs(spec, run_case(spec));
   ASSERT_GE(files.size(), 8u);
 
-  spec.output_folder = folder / "resumed";
+  spec = spec_for(folder / "resumed");
   {
     SweepCheckpoint checkpoint(checkpoint_path(spec), false);
     Cancellation cancel;
@@ -258,13 +258,28 @@ void expect_resumed_run_writes_the_same_files(const std::string& run_text, std::
   EXPECT_FALSE(checkpoint.remove());
   EXPECT_FALSE(std::filesystem::exists(checkpoint_path(spec)));
   const auto one = test::snapshot(folder / "uninterrupted");
-  const auto two = test::snapshot(folder / "resumed");
+  const auto two = test::snapshot(spec.output_folder);
   ASSERT_EQ(one.size(), two.size());
   for (const auto& [path, bytes] : one) {
     const auto other = spec.output_folder / path.filename();
     ASSERT_TRUE(two.count(other)) << other;
     EXPECT_TRUE(two.at(other) == bytes) << path.filename() << " differs";
   }
+}
+
+// The same for a run file's text.
+void expect_resumed_run_writes_the_same_files(const std::string& run_text, std::size_t steps,
+                                              std::size_t kept) {
+  const auto folder = scratch_folder();
+  const auto run = folder / "run.toml";
+  std::ofstream(run) << run_text;
+  expect_resumed_run_writes_the_same_files(
+      [&](const std::filesystem::path& output) {
+        RunSpec spec = read_run_file(run);
+        spec.output_folder = output;
+        return spec;
+      },
+      folder, steps, kept);
 }
 
 // The direct method with the limits, the mean drift and a field point (the potentials kept).
@@ -290,6 +305,24 @@ TEST(ResumedRun, IterativeRunWritesTheUninterruptedRunsFilesByteForByte) {
       "[solver]\nmethod = \"iterative\"\nlimits = false\n"
       "[output]\nfolder = \"results\"\n",
       9, panel::kWarmStartChain);
+}
+
+// The WAMIT route, the same pipeline: WAMIT's hemisphere input set (tests/data/runs, ISOLVE = 0:
+// the iterative method) at 13 frequencies, stopped after 9 steps.
+TEST(ResumedRun, WamitInputSetWritesTheUninterruptedRunsFilesByteForByte) {
+  const auto folder = scratch_folder();
+  for (const char* file : {"sphere_two_frequencies.cfg", "sphere_two_frequencies.frc", "sphere.gdf"}) {
+    std::filesystem::copy_file(test::test_data(std::string("runs/") + file), folder / file);
+  }
+  std::string pot = test::read_text(test::test_data("runs/sphere_two_frequencies.pot"));
+  const std::string two = "  2                             NPER\n  1.0 2.0";
+  ASSERT_NE(pot.find(two), std::string::npos);
+  pot.replace(pot.find(two), two.size(), "  -13                           NPER\n  0.4 0.15");
+  const auto path = folder / "sphere_two_frequencies.pot";
+  std::ofstream(path) << pot;
+  expect_resumed_run_writes_the_same_files(
+      [&](const std::filesystem::path& output) { return run_spec_from_wamit(path, output); },
+      folder, 9, panel::kWarmStartChain);
 }
 
 }  // namespace
