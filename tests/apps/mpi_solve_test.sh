@@ -4,7 +4,8 @@
 # WAMIT input set (mean drift: the potentials travel to rank 0) and for an iterative run (GMRES,
 # each frequency started from the one before in its warm-start chain: the same chains on 1 and 2
 # ranks); the same summary on stdout; a bad input stops both ranks with a non-zero exit and its
-# message, once; another subcommand than solve is refused under mpirun, its reason shown once.
+# message, once; --resume and another subcommand than solve are refused under mpirun, each reason
+# shown once.
 # Usage: mpi_solve_test.sh HYDROBEM MPIEXEC TEST_DATA
 set -euo pipefail
 hydrobem=$1 mpiexec=$2 data=$3
@@ -60,6 +61,17 @@ fi
 shown=$(grep -c "hydrobem: error: .*missing.toml" "$work/bad.err" || true)
 [ "$shown" -eq 1 ] || { echo "FAIL: the error was shown $shown times"; cat "$work/bad.err"; exit 1; }
 echo "ok: a bad input stops both ranks, its message shown once"
+
+# --resume under mpirun: refused (a checkpoint is one process's), the reason shown once, nothing written.
+if two_ranks solve "$data/runs/hemisphere_small.toml" -o "$work/resume" --quiet --resume \
+    >"$work/resume.out" 2>"$work/resume.err"; then
+  echo "FAIL: --resume under mpirun exited with 0"
+  exit 1
+fi
+shown=$(grep -c "hydrobem: error: --resume: a checkpoint is kept by one process only" "$work/resume.err" || true)
+[ "$shown" -eq 1 ] || { echo "FAIL: the --resume refusal was shown $shown times"; cat "$work/resume.err"; exit 1; }
+[ ! -e "$work/resume" ] || { echo "FAIL: a refused --resume wrote $work/resume"; exit 1; }
+echo "ok: --resume is refused under mpirun, its reason shown once"
 
 # Another subcommand under mpirun: refused (each rank would run all of it), the reason shown once.
 if two_ranks hydrostatics "$work/sphere.gdf" >"$work/other.out" 2>"$work/other.err"; then
