@@ -1,6 +1,7 @@
 #include "core/record_file.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -45,6 +46,19 @@ T load(const char* bytes) {
 
 [[noreturn]] void io_error(const std::filesystem::path& path, const std::string& what) {
   throw InputError(path.string(), 0, "", what + ": " + std::strerror(errno));
+}
+
+// Holds an exclusive lock on the open file (flock(2): released when it is closed), so that two
+// processes never write one record file at once.
+void lock(int fd, const std::filesystem::path& path) {
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return;
+  const int error = errno;
+  ::close(fd);
+  if (error == EWOULDBLOCK) {
+    throw InputError(path.string(), 0, "", "another process is writing it (a run of the same output?)");
+  }
+  errno = error;
+  io_error(path, "cannot be locked");
 }
 
 }  // namespace
@@ -94,9 +108,11 @@ RecordFile read_record_file(const std::filesystem::path& path, std::string_view 
 }
 
 RecordWriter RecordWriter::create(const std::filesystem::path& path, std::string_view magic) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) io_error(path, "cannot be created");
+  lock(fd, path);  // before cutting it: not under another writer
   RecordWriter writer(path, fd);
+  if (::ftruncate(fd, 0) != 0) io_error(path, "cannot be emptied");
   writer.write_all(magic);
   if (::fdatasync(fd) != 0) io_error(path, "cannot be flushed to the disk");
   return writer;
@@ -105,6 +121,7 @@ RecordWriter RecordWriter::create(const std::filesystem::path& path, std::string
 RecordWriter RecordWriter::continue_after(const std::filesystem::path& path, std::uint64_t end) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) io_error(path, "cannot be opened for writing");
+  lock(fd, path);
   RecordWriter writer(path, fd);
   if (::ftruncate(fd, static_cast<off_t>(end)) != 0 ||
       ::lseek(fd, static_cast<off_t>(end), SEEK_SET) < 0) {

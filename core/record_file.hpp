@@ -39,7 +39,9 @@ RecordFile read_record_file(const std::filesystem::path& path, std::string_view 
 // RecordWriter::append writes).
 std::string record_bytes(std::string_view payload);
 
-// Appends records to a record file, each on the disk before append() returns.
+// Appends records to a record file, each on the disk before append() returns. A writer holds an
+// exclusive lock on the file (flock) while it lives: a second writer of the same file, in this
+// process or another, is an InputError naming it, and the file is left as it was.
 class RecordWriter {
  public:
   // Creates `path` (replacing a file there) holding `magic` only.

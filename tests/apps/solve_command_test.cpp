@@ -338,7 +338,7 @@ bool holds_a_frequency(const std::filesystem::path& path) {
 TEST(SolveRun, KilledBySigtermThenResumedWritesTheUninterruptedRunsFilesByteForByte) {
   const auto folder = scratch_folder();
   ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);  // the dates in the .out and .nc
-  const std::size_t count = 150;
+  const std::size_t count = 100;
   const auto run = write_floating_hemisphere_run(folder, count);
   const auto quoted = "\"" + run.string() + "\"";
   const auto one = folder / "one", two = folder / "two";

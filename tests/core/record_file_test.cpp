@@ -2,12 +2,13 @@
 // written, with their offsets; a record torn at any byte is ignored and the writer goes on after
 // the good ones; a zero-filled tail is torn too; a byte flipped in a record before the last is an
 // InputError naming the file and the record's byte offset, one flipped in the last record makes
-// it torn; another magic is refused.
+// it torn; a second writer of the file is refused; another magic is refused.
 #include "core/record_file.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,21 @@ TEST(RecordFile, AByteFlippedBeforeTheLastRecordIsAnErrorNamingTheFileAndTheOffs
   const RecordFile file = read_record_file(path, kMagic);
   EXPECT_EQ(file.records.size(), 2u);
   EXPECT_EQ(file.end, good.offsets[2]);
+}
+
+// Two runs of the same output at once would interleave their records: the second writer is
+// refused while the first one lives, the file untouched, and welcome once it is gone.
+TEST(RecordFile, ASecondWriterOfTheSameFileIsRefused) {
+  const auto path = scratch("locked");
+  std::optional<RecordWriter> first = RecordWriter::create(path, kMagic);
+  first->append("first");
+  const std::string before = bytes_of(path);
+  EXPECT_THROW(RecordWriter::continue_after(path, kMagic.size()), InputError);
+  EXPECT_THROW(RecordWriter::create(path, kMagic), InputError);
+  EXPECT_EQ(bytes_of(path), before);
+  first.reset();
+  RecordWriter::continue_after(path, std::filesystem::file_size(path)).append("second");
+  EXPECT_EQ(read_record_file(path, kMagic).records, (std::vector<std::string>{"first", "second"}));
 }
 
 TEST(RecordFile, AnotherMagicIsRefusedAndAPrefixOfItHoldsNoRecord) {

@@ -4,12 +4,14 @@
 // order, with the progress counting up one step at a time; a small system's results bit for bit
 // the same whatever the thread count and whatever else the request asks for (what MPI ranks
 // sharing a run's frequencies rely on: run/frequency_distribution.hpp); the iterative method's
-// warm-start chains, each frequency started from the one before in its chain whatever the threads.
+// warm-start chains, each frequency started from the one before in its chain whatever the threads;
+// each finished unit (a limit, a chain) reported once and whole, as the sweep returns it.
 #include "panel/frequency_sweep.hpp"
 
 #include <algorithm>
 #include <complex>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -283,6 +285,55 @@ TEST(IterativeSweep, StartsEachFrequencyOfAChainFromTheOneBeforeWhateverTheThrea
                         sizeof(std::complex<double>) * from_zero.radiation_potential.size()),
             0)
       << "the chain's second frequency was not started from the first";
+}
+
+// The units a sweep reports as they finish (what a checkpoint keeps, run/sweep_checkpoint.hpp):
+// each limit and each chain once, whole, with the bits the sweep returns; cancelled part way, only
+// the units that were finished, never one in part.
+TEST(SweepUnits, EachFinishedUnitIsReportedOnceAndWholeAsTheSweepReturnsIt) {
+  SolverOptions options;
+  options.method = SolveMethod::Iterative;
+  meshes::HemisphereOptions hemisphere;
+  hemisphere.panels = 200;
+  const BoundarySurface surface =
+      build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  SweepRequest request;
+  for (std::size_t k = 0; k < 2 * kWarmStartChain + 1; ++k) request.omega.push_back(0.4 + 0.2 * k);
+  request.headings_deg = {0.0};
+  std::map<std::size_t, SweepResult> units;
+  const SweepResult whole = solve_sweep(surface, request, options, {}, nullptr,
+                                        [&](std::size_t unit, const SweepResult& part) {
+                                          EXPECT_TRUE(units.emplace(unit, part).second)
+                                              << "unit " << unit << " reported twice";
+                                        });
+  ASSERT_EQ(units.size(), 2u + 3u);  // A(0), A(inf), chains of 4, 4 and 1
+  ASSERT_TRUE(units[0].added_mass_zero && !units[0].added_mass_infinite && units[0].solved.empty());
+  EXPECT_EQ(std::memcmp(units[0].added_mass_zero->data(), whole.added_mass_zero->data(),
+                        36 * sizeof(double)),
+            0);
+  ASSERT_TRUE(units[1].added_mass_infinite && !units[1].added_mass_zero);
+  std::size_t f = 0;
+  for (std::size_t u = 2; u < 5; ++u) {
+    ASSERT_EQ(units[u].solved.size(), u < 4 ? kWarmStartChain : 1u);
+    for (const FrequencyResult& r : units[u].solved) expect_identical(r, whole.solved[f++]);
+  }
+
+  // Cancelled after 7 steps (the limits and 5 frequencies): only whole units are reported.
+  units.clear();
+  Cancellation cancel;
+  EXPECT_THROW(solve_sweep(surface, request, options,
+                           [&](std::size_t done, std::size_t) {
+                             if (done >= 2 + kWarmStartChain + 1) cancel.request();
+                           },
+                           &cancel,
+                           [&](std::size_t unit, const SweepResult& part) { units.emplace(unit, part); }),
+               Cancelled);
+  for (const auto& [unit, part] : units) {
+    if (unit >= 2) EXPECT_EQ(part.solved.size(), unit < 4 ? kWarmStartChain : 1u) << "unit " << unit;
+  }
+  // 5 frequency steps done when it is asked for, at most one more under way on each thread: the
+  // two chains of 4 cannot both be finished.
+  EXPECT_FALSE(units.count(2) && units.count(3)) << "a chain cut short was reported";
 }
 
 }  // namespace
