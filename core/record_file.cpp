@@ -107,6 +107,14 @@ RecordFile read_record_file(const std::filesystem::path& path, std::string_view 
   return file;
 }
 
+bool record_file_in_use(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // and with it the lock, if it was taken
+  return held;
+}
+
 RecordWriter RecordWriter::create(const std::filesystem::path& path, std::string_view magic) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) io_error(path, "cannot be created");

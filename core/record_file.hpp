@@ -35,6 +35,9 @@ struct RecordFile {
 // message) for a file that cannot be read, another magic, or a corrupt record (above).
 RecordFile read_record_file(const std::filesystem::path& path, std::string_view magic);
 
+// Whether a RecordWriter (of this process or another) holds the file at `path` now.
+bool record_file_in_use(const std::filesystem::path& path);
+
 // A record as a record file holds it: its length, their checksums, `payload` (what
 // RecordWriter::append writes).
 std::string record_bytes(std::string_view payload);

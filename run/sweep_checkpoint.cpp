@@ -319,6 +319,11 @@ std::map<std::size_t, panel::SweepResult> SweepCheckpoint::open(const SweepFinge
   with_potentials_ = shape.with_potentials;
   std::error_code error;
   const bool there = std::filesystem::exists(path_, error);
+  if (there && record_file_in_use(path_)) {
+    throw InputError(path_.string(), 0, "",
+                     "another process is writing this checkpoint: a run of the same output is "
+                     "under way");
+  }
   if (there && !resume_) {
     throw InputError(path_.string(), 0, "",
                      "an interrupted run left this checkpoint: resume it (hydrobem solve --resume) "

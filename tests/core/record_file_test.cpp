@@ -129,7 +129,9 @@ TEST(RecordFile, ASecondWriterOfTheSameFileIsRefused) {
   EXPECT_THROW(RecordWriter::continue_after(path, kMagic.size()), InputError);
   EXPECT_THROW(RecordWriter::create(path, kMagic), InputError);
   EXPECT_EQ(bytes_of(path), before);
+  EXPECT_TRUE(record_file_in_use(path));
   first.reset();
+  EXPECT_FALSE(record_file_in_use(path));
   RecordWriter::continue_after(path, std::filesystem::file_size(path)).append("second");
   EXPECT_EQ(read_record_file(path, kMagic).records, (std::vector<std::string>{"first", "second"}));
 }
