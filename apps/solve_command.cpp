@@ -16,7 +16,8 @@
 // way, says how many were finished, and writes nothing, so earlier files stay as they were.
 // One process keeps the sweep's finished units in <folder>/<prefix>.checkpoint as they finish
 // (run/sweep_checkpoint.hpp, with its policy); --resume takes them back and solves the rest, and
-// the checkpoint is removed once the files are written. Not under mpirun (--resume refused).
+// the checkpoint is removed once the files are written (or the run refused after its whole
+// sweep, which solving again would repeat). Not under mpirun (--resume refused).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
