@@ -311,8 +311,9 @@ TEST(SolveRun, InterruptedRunLeavesThePreviousFilesAndSaysWhatWasDone) {
         << message;
     EXPECT_NE(message.find(" of 3000 frequencies; nothing was written"), std::string::npos)
         << message;
-    EXPECT_NE(message.find(" of the 3000 frequencies and 2 limits are kept in " + checkpoint.string()),
-              std::string::npos)
+    // (How many limits are done by then depends on the machine's speed: the sanitizers are slow.)
+    EXPECT_NE(message.find(" of the 3000 frequencies and "), std::string::npos) << message;
+    EXPECT_NE(message.find(" limits are kept in " + checkpoint.string()), std::string::npos)
         << message;
     EXPECT_NE(message.find(" --resume` goes on from there"), std::string::npos) << message;
     EXPECT_EQ(outputs(folder / "results"), before) << "after " << name;
