@@ -6,6 +6,8 @@
 #include <numeric>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace hydrobem::panel {
 namespace {
 using Complex = std::complex<double>;
@@ -76,6 +78,14 @@ Eigen::VectorXd far_field_damping(const BoundarySurface& surface, const Symmetry
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(potentials.cols());
   for (int a = 0; a < angles; ++a) sum += flux.col(a);
   return omega * rho * K / (4.0 * kPi) * sum * (2.0 * kPi / angles);
+}
+
+Eigen::VectorXd far_field_damping(const BoundarySurface& surface, const FrequencyResult& result,
+                                  const SolverOptions& options) {
+  HYDROBEM_VERIFY(!std::isfinite(options.depth),
+                  "the energy-flux check is for deep water, not depth " << options.depth);
+  return far_field_damping(surface, SymmetryGroup(surface.symmetry), result.radiation_potential,
+                           result.omega, options.rho, options.g);
 }
 
 }  // namespace hydrobem::panel

@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 
 #include "panel/boundary_surface.hpp"
+#include "panel/frequency_solver.hpp"
+#include "panel/solver_options.hpp"
 #include "panel/symmetry_group.hpp"
 
 namespace hydrobem::panel {
@@ -40,5 +42,11 @@ Eigen::VectorXcd radiation_kochin_functions(const BoundarySurface& surface,
 Eigen::VectorXd far_field_damping(const BoundarySurface& surface, const SymmetryGroup& group,
                                   const Eigen::MatrixXcd& potentials, double omega, double rho,
                                   double g, int angles = 72);
+
+// The same for a frequency solved by solve_frequency on `surface` under `options` (deep water:
+// options.depth infinite), from its radiation potentials: a check that needs no reference
+// (DESIGN.md), computed only by whoever asks for it (the tests), not by every solve.
+Eigen::VectorXd far_field_damping(const BoundarySurface& surface, const FrequencyResult& result,
+                                  const SolverOptions& options);
 
 }  // namespace hydrobem::panel

@@ -5,12 +5,10 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
-#include "panel/far_field.hpp"
 #include "panel/incident_wave.hpp"
 #include "panel/symmetry_group.hpp"
 
@@ -175,7 +173,6 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   result.omega = omega;
   result.added_mass.setZero(modes, modes);
   result.damping.setZero(modes, modes);
-  result.far_field_damping.setZero(modes);
   result.excitation.setZero(modes, nh);
   result.froude_krylov.setZero(modes, nh);
   result.haskind.setZero(modes, nh);
@@ -226,13 +223,6 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
                                factor * (phi_rad.array() * inc.normal_velocity.array()).sum();
       }
     }
-  }
-  // The energy-flux check of every mode (deep water only).
-  if (std::isfinite(options.depth)) {
-    result.far_field_damping.setConstant(std::numeric_limits<double>::quiet_NaN());
-  } else {
-    result.far_field_damping = far_field_damping(surface, group, result.radiation_potential, omega,
-                                                 options.rho, options.g);
   }
   result.scattering = result.excitation - result.froude_krylov;
   result.solver = systems.report();

@@ -32,11 +32,9 @@ struct FrequencyResult {
   Eigen::MatrixXd damping;     // kg/s, ...
   // modes x headings, per unit wave amplitude (N/m, N m/m).
   Eigen::MatrixXcd excitation, froude_krylov, scattering, haskind;
-  // Checks that need no reference (deep water): B_jj from the radiated energy flux
-  // (panel/far_field.hpp), one per mode; NaN in finite depth.
-  Eigen::VectorXd far_field_damping;
   // Radiation potentials per unit velocity on the stored body panels (column j: mode j, of its
-  // own symmetry class).
+  // own symmetry class). The energy-flux check of the damping (panel/far_field.hpp) reads them
+  // when asked: it is not computed here.
   Eigen::MatrixXcd radiation_potential;
   // The diffraction potential phi_D = phi_I + phi_S per unit wave amplitude, split by symmetry
   // class: diffraction_potential[c] is nb x headings, the class-c part at the stored collocation

@@ -17,7 +17,7 @@ constexpr char kError = 'E';
 
 // Every field of a sweep's result travels (encode_share, encode_frequency): one added to these
 // structs changes their size and stops the build here until it is encoded too.
-static_assert(sizeof(panel::FrequencyResult) == 272,
+static_assert(sizeof(panel::FrequencyResult) == 256,
               "panel::FrequencyResult changed: encode and decode its new field in "
               "run/frequency_distribution.cpp, then update this size");
 static_assert(sizeof(panel::SweepResult) == 112 && sizeof(panel::FailedFrequency) == 40,
@@ -107,7 +107,6 @@ std::string encode_frequency(const panel::FrequencyResult& r, bool with_potentia
   out.put(r.froude_krylov);
   out.put(r.scattering);
   out.put(r.haskind);
-  out.put(r.far_field_damping);
   out.put(static_cast<std::uint8_t>(r.solver.method));
   out.put(static_cast<std::uint64_t>(r.solver.iterations.size()));
   for (int it : r.solver.iterations) out.put(static_cast<std::int32_t>(it));
@@ -133,7 +132,6 @@ panel::FrequencyResult decode_frequency(const std::string& message) {
   r.froude_krylov = in.matrix<std::complex<double>>();
   r.scattering = in.matrix<std::complex<double>>();
   r.haskind = in.matrix<std::complex<double>>();
-  r.far_field_damping = in.vector<double>();
   r.solver.method = static_cast<panel::SolveMethod>(in.get<std::uint8_t>());
   const auto classes_solved = in.get<std::uint64_t>();
   for (std::uint64_t c = 0; c < classes_solved; ++c) r.solver.iterations.push_back(in.get<std::int32_t>());

@@ -36,7 +36,6 @@ void expect_identical(const panel::FrequencyResult& a, const panel::FrequencyRes
   EXPECT_TRUE(identical(a.froude_krylov, b.froude_krylov)) << "Froude-Krylov" << at;
   EXPECT_TRUE(identical(a.scattering, b.scattering)) << "scattering" << at;
   EXPECT_TRUE(identical(a.haskind, b.haskind)) << "Haskind" << at;
-  EXPECT_TRUE(identical(a.far_field_damping, b.far_field_damping)) << "far-field B" << at;
   EXPECT_TRUE(identical(a.radiation_potential, b.radiation_potential)) << "phi_j" << at;
   ASSERT_EQ(a.diffraction_potential.size(), b.diffraction_potential.size()) << at;
   for (std::size_t c = 0; c < a.diffraction_potential.size(); ++c) {
@@ -157,13 +156,13 @@ TEST(FrequencyMessage, KeepsEveryDoublesBits) {
   r.added_mass = Eigen::MatrixXd::Random(6, 6);
   r.added_mass(0, 1) = -0.0;
   r.added_mass(2, 3) = tiny;
+  r.added_mass(4, 5) = nan;
   r.damping = Eigen::MatrixXd::Random(6, 6) * 1e300;
   r.excitation = Eigen::MatrixXcd::Random(6, 3);
   r.excitation(1, 1) = {inf, -inf};
   r.froude_krylov = Eigen::MatrixXcd::Random(6, 3);
   r.scattering = r.excitation - r.froude_krylov;
   r.haskind = Eigen::MatrixXcd::Random(6, 3);
-  r.far_field_damping = Eigen::VectorXd::Constant(6, nan);  // finite depth: not computed
   r.radiation_potential = Eigen::MatrixXcd::Random(40, 6);
   r.diffraction_potential = {Eigen::MatrixXcd::Random(40, 3), Eigen::MatrixXcd::Random(40, 3)};
   expect_identical(decode_frequency(encode_frequency(r, true)), r);

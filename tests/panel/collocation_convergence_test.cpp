@@ -10,6 +10,7 @@
 #include <complex>
 
 #include "meshes/generators.hpp"
+#include "panel/far_field.hpp"
 #include "panel/frequency_solver.hpp"
 
 namespace hydrobem::panel {
@@ -47,9 +48,10 @@ IdentityErrors identity_errors(std::size_t panels) {
     const int i = modes[k];
     e.haskind[k] = std::abs(r.haskind(i, 0) - r.excitation(i, 0)) / std::abs(r.excitation(i, 0));
   }
+  const Eigen::VectorXd far_field = far_field_damping(surface, r, options);
   for (int k = 0; k < 2; ++k) {
     const int i = modes[k];
-    e.energy_flux[k] = std::abs(r.far_field_damping[i] - r.damping(i, i)) / r.damping(i, i);
+    e.energy_flux[k] = std::abs(far_field[i] - r.damping(i, i)) / r.damping(i, i);
   }
   return e;
 }

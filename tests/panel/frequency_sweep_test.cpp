@@ -119,7 +119,6 @@ TEST(ConcurrentSweep, GivesTheResultsOfOneFrequencyAfterAnotherInTheSameOrder) {
     EXPECT_LT(relative_difference(a.damping, b.damping), kRoundOff) << "omega " << a.omega;
     EXPECT_LT(relative_difference(a.excitation, b.excitation), kRoundOff) << "omega " << a.omega;
     EXPECT_LT(relative_difference(a.haskind, b.haskind), kRoundOff) << "omega " << a.omega;
-    EXPECT_LT(relative_difference(a.far_field_damping, b.far_field_damping), kRoundOff);
   }
   const std::vector<std::size_t> expected{1, 2, 3, 4, 5};
   EXPECT_EQ(steps, expected);
@@ -159,7 +158,6 @@ void expect_identical(const FrequencyResult& a, const FrequencyResult& b) {
   expect_identical(a.damping, b.damping, "B" + at);
   expect_identical(a.excitation, b.excitation, "X" + at);
   expect_identical(a.haskind, b.haskind, "Haskind" + at);
-  expect_identical(a.far_field_damping, b.far_field_damping, "far-field B" + at);
   expect_identical(a.radiation_potential, b.radiation_potential, "radiation potential" + at);
   ASSERT_EQ(a.diffraction_potential.size(), b.diffraction_potential.size());
   for (std::size_t c = 0; c < a.diffraction_potential.size(); ++c) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "meshes/generators.hpp"
+#include "panel/far_field.hpp"
 #include "panel/frequency_sweep.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -88,6 +89,7 @@ class HulmeHemisphere : public ::testing::Test {
     SolverOptions options;
     options.rho = kRho;
     options.g = kG;
+    options_ = options;
     surface_ = new BoundarySurface(build_boundary_surface(half, options));
     rows_ = read_hulme();
     SweepRequest request;
@@ -118,6 +120,7 @@ class HulmeHemisphere : public ::testing::Test {
 
   static inline std::size_t full_panels_ = 0;
   static inline BoundarySurface* surface_ = nullptr;
+  static inline SolverOptions options_;
   static inline SweepResult* sweep_ = nullptr;
   static inline std::vector<HulmeRow> rows_;
   static inline std::vector<double> ka_;
@@ -204,12 +207,13 @@ void HulmeHemisphere::check_haskind_and_energy() {
   for (double ka : ka_) {
     if (ka > 2.5) continue;
     const FrequencyResult& r = at(ka);
+    const Eigen::VectorXd far_field = far_field_damping(*surface_, r, options_);
     for (int i : {0, 2}) {
       const double x = std::abs(r.excitation(i, 0));
       EXPECT_NEAR(std::abs(r.haskind(i, 0)), x, 0.01 * x) << "mode " << i + 1 << " Ka " << ka;
       const double b = r.damping(i, i);
       if (b > 0.02 * kRho * r.omega * kVolume) {
-        EXPECT_NEAR(r.far_field_damping[i], b, 0.01 * b) << "mode " << i + 1 << " Ka " << ka;
+        EXPECT_NEAR(far_field[i], b, 0.01 * b) << "mode " << i + 1 << " Ka " << ka;
       }
     }
   }

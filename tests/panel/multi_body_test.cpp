@@ -12,6 +12,7 @@
 #include "meshes/generators.hpp"
 #include "meshes/mesh_operations.hpp"
 #include "panel/boundary_surface.hpp"
+#include "panel/far_field.hpp"
 #include "panel/frequency_solver.hpp"
 #include "tests/panel/placed_bodies.hpp"
 
@@ -109,15 +110,16 @@ TEST(MultiBody, HaskindAndEnergyFluxHoldForEachBody) {
     return (r.haskind.row(mode) - r.excitation.row(mode)).cwiseAbs().maxCoeff() /
            r.excitation.row(mode).cwiseAbs().maxCoeff();
   };
-  const auto flux_error = [](const FrequencyResult& r, int mode) {
-    return std::abs(r.far_field_damping[mode] - r.damping(mode, mode)) / r.damping(mode, mode);
+  const auto flux_error = [&](const BoundarySurface& surface, const FrequencyResult& r, int mode) {
+    const double far = far_field_damping(surface, r, options)[mode];
+    return std::abs(far - r.damping(mode, mode)) / r.damping(mode, mode);
   };
   for (int j : {0, 2}) {  // surge and heave of each body
-    const double h1 = haskind_error(r1, j), f1 = flux_error(r1, j);
+    const double h1 = haskind_error(r1, j), f1 = flux_error(one, r1, j);
     for (int body = 0; body < 2; ++body) {
       SCOPED_TRACE("body " + std::to_string(body + 1) + ", mode " + std::to_string(j + 1));
       EXPECT_LE(haskind_error(r2, 6 * body + j), std::max(2.0 * h1, 0.01)) << "one body: " << h1;
-      EXPECT_LE(flux_error(r2, 6 * body + j), std::max(2.0 * f1, 0.01)) << "one body: " << f1;
+      EXPECT_LE(flux_error(two, r2, 6 * body + j), std::max(2.0 * f1, 0.01)) << "one body: " << f1;
     }
   }
 }

@@ -28,6 +28,7 @@
 
 #include "meshes/gdf_io.hpp"
 #include "meshes/hydrostatics.hpp"
+#include "panel/far_field.hpp"
 #include "panel/frequency_solver.hpp"
 #include "rao/equations_of_motion.hpp"
 #include "rao/frc_motion_model.hpp"
@@ -142,9 +143,10 @@ TEST(WamitFpso, LowOrderHullMatchesWamitHigherOrderWithinFivePercentWithIdentiti
             << " vs " << r.excitation(i, ours_h);
       }
     }
+    const Eigen::VectorXd far_field = far_field_damping(surface, r, options);
     for (int j = 0; j < 6; ++j) {
       const double scale = j == kRoll ? b44_peak : r.damping(j, j);
-      EXPECT_NEAR(r.far_field_damping[j], r.damping(j, j), kEnergyFluxTolerance * scale)
+      EXPECT_NEAR(far_field[j], r.damping(j, j), kEnergyFluxTolerance * scale)
           << "energy flux B" << j + 1 << j + 1 << " at T " << period;
     }
     EXPECT_LT(wc::scaled_asymmetry(r.added_mass), kSymmetryTolerance) << "A at T " << period;
