@@ -95,9 +95,7 @@ class InfluenceAssembler {
           std::min((reflect_about_free_surface(x) - surface_.body.centroid[b]).norm(), inv_K_);
       return surface_.body.size[b] / scale < 0.5;
     }
-    const std::size_t l = b - nb;
-    const double scale = std::min((x - surface_.lid.multipole[l].centroid).norm(), inv_K_);
-    return surface_.lid.size[l] < 0.5 * scale;
+    return lid_wave_rule(b - nb, x) == LidWaveRule::Centroid;
   }
 
   // The wave terms the centroid rule of column panel b samples at the field point x.
@@ -114,7 +112,7 @@ class InfluenceAssembler {
     const std::size_t nb = surface_.body.count();
     if (b >= nb) return {2.0 * rankine(surface_.lid, b - nb, x).source, Complex(0.0, 0.0)};
     const green::RankinePotentials direct = rankine(b, x);
-    const green::RankinePotentials image = rankine(b, reflect_about_free_surface(x));
+    const green::RankinePotentials image = image_rankine(b, x, direct);
     return {direct.source + image_sign_ * image.source, direct.dipole + image_sign_ * image.dipole};
   }
   int add_centroid_rule(std::size_t b, const Vec3& x, const green::WaveTerms& terms,
@@ -139,13 +137,12 @@ class InfluenceAssembler {
     const green::FlatPanel& panel = surface_.body.flat[j];
     const auto& corners = surface_.body.corners[j];
     const double size = surface_.body.size[j];
-    const Vec3 x_image = reflect_about_free_surface(x);
     // Rankine part: 1/r and the free-surface image 1/r' (the integral at the point reflected
     // about z = 0, green/rankine_panel.hpp). Exact near the panel, its quadrupole multipole
     // beyond kExactRankineDistance sizes.
     const green::RankinePotentials direct =
         self ? to_potentials(green::rankine_self_influence(panel)) : rankine(j, x);
-    const green::RankinePotentials image = rankine(j, x_image);
+    const green::RankinePotentials image = image_rankine(j, x, direct);
     Influence out;
     out.S = direct.source + image_sign_ * image.source;
     out.D = direct.dipole + image_sign_ * image.dipole;
@@ -173,34 +170,79 @@ class InfluenceAssembler {
                                        : rankine(surface_.lid, l, x).source;
     const auto& corners = surface_.lid.corners[l];
     auto integrand = [&](const Vec3& xi) { return wave_green(x, xi); };
+    // Both points on the free surface (a lid row): Re G_wave = -2K ln R + a remainder with
+    // R^2 ln R at worst (green/deep_water.hpp: Re F = S - 2 e^-Y J0(X) ln rho, J0 - 1 = O(X^2)).
+    // The log is integrated exactly (green/planar_log_integral.hpp), the remainder by a rule.
+    auto remainder = [&](const Vec3& xi) {
+      const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
+      const double R = std::sqrt(dx * dx + dy * dy);
+      return green::deep_water_wave_green(R, 0.0, green_.K) + 2.0 * green_.K * std::log(R);
+    };
     Complex wave;
-    const green::PanelMultipole& m = surface_.lid.multipole[l];
-    const double scale = std::min((x - m.centroid).norm(), inv_K_);
     if (self && !finite_) {
-      // Both points on the free surface: Re G_wave = -2K ln R + a remainder with R^2 ln R at
-      // worst (green/deep_water.hpp: Re F = S - 2 e^-Y J0(X) ln rho, J0 - 1 = O(X^2)). The log
-      // exactly (green/planar_log_integral.hpp), the remainder by the Duffy rule: 6 points, 2
-      // graded levels reach 1e-12 relative for K size <= 0.6 and 1e-11 at K size 2.4 against a
-      // 10-point, 14-level reference (3 times fewer evaluations than the (6, 8) rule on G_wave
-      // itself, 1e-9 there).
-      auto remainder = [&](const Vec3& xi) {
-        const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-        const double R = std::sqrt(dx * dx + dy * dy);
-        return green::deep_water_wave_green(R, 0.0, green_.K) + 2.0 * green_.K * std::log(R);
-      };
-      wave = green::integrate_singular(panel, x, 6, 2, remainder) -
+      // The remainder by the Duffy rule: 4 points, 1 graded level reach 2e-8 relative against a
+      // 10-point, 14-level reference (tests/panel/lid_self_influence_test.cpp; 6 points and 2
+      // levels: 1e-12 for 4 times the evaluations, an accuracy nothing else in the matrices has).
+      wave = green::integrate_singular(panel, x, 4, 1, remainder) -
              2.0 * green_.K * green::planar_log_integral(panel, x);
     } else if (self) {
       // Finite depth: G_wave ~ log R at xi = x (Duffy-graded rule on G_wave itself).
       wave = green::integrate_singular(panel, x, 6, 8, integrand);
-    } else if (!finite_ && surface_.lid.size[l] < 0.5 * scale) {
-      const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
-      wave = wave_centroid_rule(t, x, m.centroid, m.area, surface_.lid.second_moment[l], m.normal,
-                                green_.K)[0];
-    } else {
+    } else if (finite_) {
       wave = green::integrate_adaptive(corners, x, integrand, options_for(surface_.lid.size[l]));
+    } else {
+      switch (lid_wave_rule(l, x)) {
+        case LidWaveRule::Centroid: {
+          const green::PanelMultipole& m = surface_.lid.multipole[l];
+          const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
+          wave = wave_centroid_rule(t, x, m.centroid, m.area, surface_.lid.second_moment[l],
+                                    m.normal, green_.K)[0];
+          break;
+        }
+        case LidWaveRule::Gauss: {
+          const QuadraturePoint* points = surface_.lid.points(l, kLidGaussOrder);
+          if (x.z() == 0.0) {
+            wave = gauss_sum(points, remainder) -
+                   2.0 * green_.K * green::planar_log_integral(panel, x);
+          } else {
+            wave = gauss_sum(points, integrand);
+          }
+          break;
+        }
+        case LidWaveRule::Adaptive:
+          wave = green::integrate_adaptive(corners, x, integrand, options_for(surface_.lid.size[l]));
+          break;
+      }
     }
     return 2.0 * rankine_source + wave;
+  }
+
+  // The kLidGaussOrder^2 points' weighted sum of f.
+  template <class F>
+  static Complex gauss_sum(const QuadraturePoint* points, F& f) {
+    Complex sum = points[0].weight * f(points[0].point);
+    for (int k = 1; k < kLidGaussOrder * kLidGaussOrder; ++k) sum += points[k].weight * f(points[k].point);
+    return sum;
+  }
+
+  // The rule for the wave part of lid panel l at the non-self field point x in deep water, by the
+  // panel's size s against the distance d from x (or its image: the lid lies on z = 0) to the
+  // panel's centroid, near which G_wave is singular, and against the wavelength (K s):
+  //   d > 2 s and K s < 0.5: the corrected centroid rule (as a body panel's: its error is
+  //     largest at d = 2 s, 2e-4 of the entry on the lid of a 968-panel hemisphere);
+  //   d > s and K s < kLidGaussWavenumberSize: the 3 x 3 Gauss rule, on G_wave itself from a
+  //     body row, on the remainder of its log from a lid row (the log exactly): below 3e-5 there
+  //     (tests/panel/lid_wave_quadrature_test.cpp), where the adaptive rule took 4 to 30 points;
+  //   closer: adaptive subdivision (integrate_adaptive).
+  enum class LidWaveRule { Centroid, Gauss, Adaptive };
+  static constexpr double kLidGaussWavenumberSize = 1.5;
+  static constexpr int kLidGaussOrder = 3;
+  LidWaveRule lid_wave_rule(std::size_t l, const Vec3& x) const {
+    const double size = surface_.lid.size[l];
+    const double d = (x - surface_.lid.multipole[l].centroid).norm();
+    if (size < 0.5 * std::min(d, inv_K_)) return LidWaveRule::Centroid;
+    if (size < std::min(d, kLidGaussWavenumberSize * inv_K_)) return LidWaveRule::Gauss;
+    return LidWaveRule::Adaptive;
   }
 
   static green::RankinePotentials to_potentials(const green::RankineIntegrals& r) {
@@ -216,6 +258,13 @@ class InfluenceAssembler {
 
   green::RankinePotentials rankine(std::size_t j, const Vec3& x) const {
     return rankine(surface_.body, j, x);
+  }
+  // Body panel j's Rankine potentials at the free-surface image (x, y, -z) of the non-self field
+  // point x, given those at x itself (`direct`): a point on z = 0 (a lid row) is its own image,
+  // and the integral is not evaluated twice.
+  green::RankinePotentials image_rankine(std::size_t j, const Vec3& x,
+                                         const green::RankinePotentials& direct) const {
+    return x.z() == 0.0 ? direct : rankine(j, reflect_about_free_surface(x));
   }
   static green::RankinePotentials rankine(const PanelSet& set, std::size_t j, const Vec3& x) {
     const green::FlatPanel& panel = set.flat[j];

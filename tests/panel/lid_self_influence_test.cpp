@@ -1,5 +1,6 @@
 // A lid panel's influence on its own collocation point (panel/influence_matrices.cpp: the log of
-// the deep-water wave Green function taken out exactly, the remainder by a short Duffy rule)
+// the deep-water wave Green function taken out exactly, the remainder by a short Duffy rule: 4
+// points and 1 graded level, 1.1e-8 at worst)
 // against a direct high-order rule on G_wave itself (green/panel_quadrature.hpp,
 // integrate_singular with 10 points and 14 graded levels: below 1e-12 relative on these panels),
 // for every lid panel of a hemisphere (squares and the cut cells at the waterline) at three
@@ -49,7 +50,7 @@ TEST(LidSelfInfluence, MatchesAHighOrderRuleOnTheWaveGreenFunction) {
       const std::complex<double> integral = 2.0 * green::rankine_self_influence(panel).source + wave;
       const auto i = static_cast<Eigen::Index>(l);
       EXPECT_LE(std::abs(system(i, i) - (K * integral + 4.0 * std::numbers::pi)),
-                1e-10 * K * std::abs(integral))
+                2e-8 * K * std::abs(integral))
           << "lid panel " << l << ", K = " << K;
     }
   }
