@@ -23,4 +23,12 @@ namespace hydrobem::green {
 
 double planar_log_integral(const FlatPanel& panel, const Vec3& point);
 
+// The like integral of the distance itself, for the next term of the wave Green function on the
+// free surface (Re G_wave = -2K ln R - 2K^2 R + ...: -pi H0(X) = -2X + O(X^3)):
+//     P(p) = int_P |xi - p| dS_xi        (m^3; p projected onto the panel's mean plane).
+// Per triangle, int_0^{h sec phi} r r dr dphi = (h^3 / 3) int sec^3 phi dphi, i.e. in t = h tan phi
+//     [ (h / 6) (t sqrt(h^2 + t^2) + h^2 asinh(t / |h|)) ]  from t_a to t_b,
+// with the same signed h and sides as above.
+double planar_distance_integral(const FlatPanel& panel, const Vec3& point);
+
 }  // namespace hydrobem::green

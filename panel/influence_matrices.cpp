@@ -178,6 +178,15 @@ class InfluenceAssembler {
       const double R = std::sqrt(dx * dx + dy * dy);
       return green::deep_water_wave_green(R, 0.0, green_.K) + 2.0 * green_.K * std::log(R);
     };
+    // Off the panel the remainder's next term, -2K^2 R (from -pi H0(KR), Struve), is taken out
+    // exactly too (green/planar_log_integral.hpp, planar_distance_integral): what is left, K^3
+    // R^2 ln R at worst, is smooth enough for the 4 x 4 Gauss rule even on a neighbouring panel.
+    auto smooth_remainder = [&](const Vec3& xi) {
+      const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
+      const double R = std::sqrt(dx * dx + dy * dy);
+      return green::deep_water_wave_green(R, 0.0, green_.K) +
+             2.0 * green_.K * (std::log(R) + green_.K * R);
+    };
     Complex wave;
     if (self && !finite_) {
       // The remainder by the Duffy rule: 4 points, 1 graded level reach 2e-8 relative against a
@@ -199,14 +208,15 @@ class InfluenceAssembler {
                                     m.normal, green_.K)[0];
           break;
         }
-        case LidWaveRule::Gauss: {
-          const QuadraturePoint* points = surface_.lid.points(l, kLidGaussOrder);
-          if (x.z() == 0.0) {
-            wave = gauss_sum(points, remainder) -
-                   2.0 * green_.K * green::planar_log_integral(panel, x);
-          } else {
-            wave = gauss_sum(points, integrand);
-          }
+        case LidWaveRule::Gauss:
+          wave = gauss_sum(surface_.lid.points(l, kLidGaussOrder), kLidGaussOrder, integrand);
+          break;
+        case LidWaveRule::LidRow: {
+          // The log and the distance exactly, the rest by 4 x 4 Gauss points.
+          wave = gauss_sum(surface_.lid.points(l, kMaxStoredOrder), kMaxStoredOrder, smooth_remainder) -
+                 2.0 * green_.K *
+                     (green::planar_log_integral(panel, x) +
+                      green_.K * green::planar_distance_integral(panel, x));
           break;
         }
         case LidWaveRule::Adaptive:
@@ -217,11 +227,11 @@ class InfluenceAssembler {
     return 2.0 * rankine_source + wave;
   }
 
-  // The kLidGaussOrder^2 points' weighted sum of f.
+  // The weighted sum of f over the order^2 points of a stored Gauss rule.
   template <class F>
-  static Complex gauss_sum(const QuadraturePoint* points, F& f) {
+  static Complex gauss_sum(const QuadraturePoint* points, int order, F& f) {
     Complex sum = points[0].weight * f(points[0].point);
-    for (int k = 1; k < kLidGaussOrder * kLidGaussOrder; ++k) sum += points[k].weight * f(points[k].point);
+    for (int k = 1; k < order * order; ++k) sum += points[k].weight * f(points[k].point);
     return sum;
   }
 
@@ -234,13 +244,14 @@ class InfluenceAssembler {
   //     body row, on the remainder of its log from a lid row (the log exactly): below 3e-5 there
   //     (tests/panel/lid_wave_quadrature_test.cpp), where the adaptive rule took 4 to 30 points;
   //   closer: adaptive subdivision (integrate_adaptive).
-  enum class LidWaveRule { Centroid, Gauss, Adaptive };
+  enum class LidWaveRule { Centroid, Gauss, LidRow, Adaptive };
   static constexpr double kLidGaussWavenumberSize = 1.5;
   static constexpr int kLidGaussOrder = 3;
   LidWaveRule lid_wave_rule(std::size_t l, const Vec3& x) const {
     const double size = surface_.lid.size[l];
     const double d = (x - surface_.lid.multipole[l].centroid).norm();
     if (size < 0.5 * std::min(d, inv_K_)) return LidWaveRule::Centroid;
+    if (x.z() == 0.0 && size < kLidGaussWavenumberSize * inv_K_) return LidWaveRule::LidRow;
     if (size < std::min(d, kLidGaussWavenumberSize * inv_K_)) return LidWaveRule::Gauss;
     return LidWaveRule::Adaptive;
   }

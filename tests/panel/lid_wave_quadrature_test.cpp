@@ -1,15 +1,15 @@
-// The lid columns' wave integrals (panel/influence_matrices.cpp, lid_wave_rule: the corrected
-// centroid rule, the 3 x 3 Gauss rule (a lid row's on the remainder of the log, the log exactly)
-// or adaptive subdivision, by the panel size s against the distance d and the wavelength)
-// against a reference rule on the same integrals: adaptive subdivision at 1e-12 with up to
-// 20 x 20 Gauss points per piece (green/panel_quadrature.hpp), for every row (body and lid
-// collocation points) and every lid column within 5 panel sizes (where the assembly's Rankine
-// integral is the exact one, as the reference's) of a 968-panel hemisphere at three wave numbers.
-// The system entry of a lid column is K (2 S + W) (+ 4 pi on the diagonal; header of
-// panel/influence_matrices.hpp), S the exact Rankine integral and W = int G_wave dS. Each rule's
-// largest error relative to the entry is held to its measured level (x 1.5): the centroid
-// rule's 2.1e-4 (at d = 2 s, as on the body), the Gauss rule's 2.6e-5 and the adaptive one's
-// 1.7e-6 (4 to 30 points on the pieces the Gauss rule now takes, 8.6e-5 there).
+// The lid columns' wave integrals (panel/influence_matrices.cpp, lid_wave_rule) against a
+// reference rule on the same integrals: adaptive subdivision at 1e-12 with up to 20 x 20 Gauss
+// points per piece (green/panel_quadrature.hpp), for every row (body and lid collocation points)
+// and every lid column within 5 panel sizes (where the assembly's Rankine integral is the exact
+// one, as the reference's) of a 968-panel hemisphere at three wave numbers. The system entry of a
+// lid column is K (2 S + W) (+ 4 pi on the diagonal; header of panel/influence_matrices.hpp), S
+// the exact Rankine integral and W = int G_wave dS. Each rule's largest error relative to the
+// entry is held to its measured level (x 1.2-1.5): the corrected centroid rule's 2.1e-4 (at
+// d = 2 s, as on the body: unchanged), the 3 x 3 Gauss rule's 2.6e-5 (body rows), a lid row's
+// rule (its log and distance terms exactly, the rest by 4 x 4 Gauss points) 1.6e-5, and the
+// adaptive rule's 1.7e-6 (body rows closer than a panel size). Where the adaptive rule used to
+// take the Gauss rules' pieces (4 to 60 points), its error there was up to 8.6e-5.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,17 +45,17 @@ TEST(LidWaveQuadrature, EveryLidColumnMatchesAReferenceRule) {
   green::PanelQuadratureOptions reference;
   reference.tolerance = 1e-12;
   reference.max_order = green::kMaxGaussOrder;
-  enum Rule { kCentroid, kGauss, kAdaptive };
-  constexpr std::array<double, 3> kBound = {3e-4, 4e-5, 3e-6};
-  constexpr std::array<const char*, 3> kName = {"centroid", "3 x 3 Gauss", "adaptive"};
-  std::array<int, 3> count{};
+  enum Rule { kCentroid, kGauss, kLidRow, kAdaptive };
+  constexpr std::array<double, 4> kBound = {3e-4, 4e-5, 2.5e-5, 3e-6};
+  constexpr std::array<const char*, 4> kName = {"centroid", "3 x 3 Gauss", "lid row", "adaptive"};
+  std::array<int, 4> count{};
   for (const double K : {0.1, 1.0, 2.55}) {  // omega = 1.0, 3.1, 5.0 rad/s
     GreenFunctionChoice green;
     green.K = K;
     const InfluenceEntries entries(surface, group, green);
     Eigen::MatrixXcd system;
     entries.block(rows, lid_columns, 0, 0, &system, nullptr);
-    std::array<double, 3> worst{};
+    std::array<double, 4> worst{};
     for (Eigen::Index l = 0; l < nl; ++l) {
       const auto lu = static_cast<std::size_t>(l);
       const green::FlatPanel& panel = surface.lid.flat[lu];
@@ -74,18 +74,19 @@ TEST(LidWaveQuadrature, EveryLidColumnMatchesAReferenceRule) {
             reference);
         const std::complex<double> expected =
             K * (2.0 * green::rankine_potentials(panel, x).source + wave);
-        const Rule rule = size < 0.5 * std::min(d, 1.0 / K) ? kCentroid
-                          : size < std::min(d, 1.5 / K)     ? kGauss
-                                                            : kAdaptive;
+        const Rule rule = size < 0.5 * std::min(d, 1.0 / K)  ? kCentroid
+                          : a >= nb && size < 1.5 / K          ? kLidRow
+                          : size < std::min(d, 1.5 / K)        ? kGauss
+                                                               : kAdaptive;
         worst[rule] = std::max(worst[rule], std::abs(system(a, l) - expected) / std::abs(expected));
         ++count[rule];
       }
     }
-    for (int rule : {kCentroid, kGauss, kAdaptive}) {
+    for (int rule : {kCentroid, kGauss, kLidRow, kAdaptive}) {
       EXPECT_LE(worst[rule], kBound[rule]) << kName[rule] << " rule, K = " << K;
     }
   }
-  for (int rule : {kCentroid, kGauss, kAdaptive}) EXPECT_GT(count[rule], 1000) << kName[rule];
+  for (int rule : {kCentroid, kGauss, kLidRow, kAdaptive}) EXPECT_GT(count[rule], 1000) << kName[rule];
 }
 
 }  // namespace
