@@ -213,14 +213,16 @@ class InfluenceAssembler {
           break;
         case LidWaveRule::LidRow: {
           // The log and the distance exactly, the rest by 4 x 4 Gauss points.
-          wave = gauss_sum(surface_.lid.points(l, kMaxStoredOrder), kMaxStoredOrder, smooth_remainder) -
+          const QuadraturePoint* points = surface_.lid.points(l, kMaxStoredOrder);
+          wave = gauss_sum(points, kMaxStoredOrder, smooth_remainder) -
                  2.0 * green_.K *
                      (green::planar_log_integral(panel, x) +
                       green_.K * green::planar_distance_integral(panel, x));
           break;
         }
         case LidWaveRule::Adaptive:
-          wave = green::integrate_adaptive(corners, x, integrand, options_for(surface_.lid.size[l]));
+          wave = green::integrate_adaptive(corners, x, integrand,
+                                           options_for(surface_.lid.size[l]));
           break;
       }
     }
@@ -237,13 +239,16 @@ class InfluenceAssembler {
 
   // The rule for the wave part of lid panel l at the non-self field point x in deep water, by the
   // panel's size s against the distance d from x (or its image: the lid lies on z = 0) to the
-  // panel's centroid, near which G_wave is singular, and against the wavelength (K s):
-  //   d > 2 s and K s < 0.5: the corrected centroid rule (as a body panel's: its error is
-  //     largest at d = 2 s, 2e-4 of the entry on the lid of a 968-panel hemisphere);
-  //   d > s and K s < kLidGaussWavenumberSize: the 3 x 3 Gauss rule, on G_wave itself from a
-  //     body row, on the remainder of its log from a lid row (the log exactly): below 3e-5 there
-  //     (tests/panel/lid_wave_quadrature_test.cpp), where the adaptive rule took 4 to 30 points;
-  //   closer: adaptive subdivision (integrate_adaptive).
+  // panel's centroid, near which G_wave is singular, and against the wavelength (K s). Errors
+  // relative to the entry on the lid of a 968-panel hemisphere (tests/panel/
+  // lid_wave_quadrature_test.cpp):
+  //   d > 2 s and K s < 0.5: the corrected centroid rule, as a body panel's (2.1e-4 at worst, at
+  //     d = 2 s: the largest of the four);
+  //   a lid row (x on z = 0 too) with K s < kLidGaussWavenumberSize: the log and distance terms
+  //     exactly, the rest by 4 x 4 Gauss points (1.6e-5);
+  //   a body row with d > s and K s < kLidGaussWavenumberSize: the 3 x 3 Gauss rule (2.6e-5;
+  //     the adaptive rule took 4 to 30 points there, for up to 8.6e-5);
+  //   closer, or K s larger: adaptive subdivision (integrate_adaptive; 1.7e-6 closer than s).
   enum class LidWaveRule { Centroid, Gauss, LidRow, Adaptive };
   static constexpr double kLidGaussWavenumberSize = 1.5;
   static constexpr int kLidGaussOrder = 3;
