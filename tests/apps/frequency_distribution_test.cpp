@@ -138,13 +138,13 @@ TEST(FrequencyMessage, KeepsEveryDoublesBits) {
   r.added_mass = Eigen::MatrixXd::Random(6, 6);
   r.added_mass(0, 1) = -0.0;
   r.added_mass(2, 3) = tiny;
+  r.added_mass(4, 5) = nan;
   r.damping = Eigen::MatrixXd::Random(6, 6) * 1e300;
   r.excitation = Eigen::MatrixXcd::Random(6, 3);
   r.excitation(1, 1) = {inf, -inf};
   r.froude_krylov = Eigen::MatrixXcd::Random(6, 3);
   r.scattering = r.excitation - r.froude_krylov;
   r.haskind = Eigen::MatrixXcd::Random(6, 3);
-  r.far_field_damping = Eigen::VectorXd::Constant(6, nan);  // finite depth: not computed
   r.radiation_potential = Eigen::MatrixXcd::Random(40, 6);
   r.diffraction_potential = {Eigen::MatrixXcd::Random(40, 3), Eigen::MatrixXcd::Random(40, 3)};
   expect_identical(decode_frequency(encode_frequency(r, true)), r);

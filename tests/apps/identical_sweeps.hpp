@@ -27,7 +27,6 @@ inline void expect_identical(const panel::FrequencyResult& a, const panel::Frequ
   EXPECT_TRUE(identical(a.froude_krylov, b.froude_krylov)) << "Froude-Krylov" << at;
   EXPECT_TRUE(identical(a.scattering, b.scattering)) << "scattering" << at;
   EXPECT_TRUE(identical(a.haskind, b.haskind)) << "Haskind" << at;
-  EXPECT_TRUE(identical(a.far_field_damping, b.far_field_damping)) << "far-field B" << at;
   if (!potentials) return;
   EXPECT_TRUE(identical(a.radiation_potential, b.radiation_potential)) << "phi_j" << at;
   ASSERT_EQ(a.diffraction_potential.size(), b.diffraction_potential.size()) << at;
