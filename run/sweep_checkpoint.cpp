@@ -137,7 +137,6 @@ std::string shape_problem(const panel::FrequencyResult& r, const SweepShape& s) 
   for (const Eigen::MatrixXcd* x : {&r.excitation, &r.froude_krylov, &r.scattering, &r.haskind}) {
     if (!is(*x, modes, headings)) return "an excitation of another size";
   }
-  if (r.far_field_damping.size() != modes) return "a far-field damping of another size";
   if (s.with_potentials) {
     if (!is(r.radiation_potential, panels, modes) ||
         r.diffraction_potential.size() != static_cast<std::size_t>(s.classes)) {
