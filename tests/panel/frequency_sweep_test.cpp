@@ -26,9 +26,9 @@
 namespace hydrobem::panel {
 namespace {
 
-BoundarySurface small_hemisphere(const SolverOptions& options) {
+BoundarySurface hemisphere_surface(const SolverOptions& options, int panels = 64) {
   meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 64;
+  hemisphere.panels = panels;
   return build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
 }
 
@@ -42,7 +42,7 @@ SweepRequest four_frequencies() {
 TEST(SweepCancellation, StopsBeforeTheNextFrequencyAndSaysHowManyWereFinished) {
   SolverOptions options;
   options.concurrent_frequencies = 1;  // one after another: the next one is never under way
-  const BoundarySurface surface = small_hemisphere(options);
+  const BoundarySurface surface = hemisphere_surface(options);
   Cancellation cancel;
   std::size_t steps_seen = 0;
   // Steps: A(0), A(inf), then the frequencies; cancel when the second frequency is done.
@@ -69,7 +69,7 @@ TEST(SweepCancellation, StopsBeforeTheNextFrequencyAndSaysHowManyWereFinished) {
 TEST(SweepCancellation, ConcurrentFrequenciesUnderWayAreFinishedAndCounted) {
   SolverOptions options;
   options.concurrent_frequencies = 2;
-  const BoundarySurface surface = small_hemisphere(options);
+  const BoundarySurface surface = hemisphere_surface(options);
   Cancellation cancel;
   std::size_t steps_seen = 0;
   const auto progress = [&](std::size_t done, std::size_t) {
@@ -100,9 +100,7 @@ TEST(ConcurrentSweep, GivesTheResultsOfOneFrequencyAfterAnotherInTheSameOrder) {
   serial.concurrent_frequencies = 1;
   SolverOptions concurrent = serial;
   concurrent.concurrent_frequencies = 2;
-  meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 200;
-  const BoundarySurface surface = build_boundary_surface(meshes::generate_hemisphere(hemisphere), serial);
+  const BoundarySurface surface = hemisphere_surface(serial, 200);
   SweepRequest request = four_frequencies();
   request.omega = {2.0, 0.5, 1.5, 1.0, 3.0};  // not sorted: the request's order is kept
   request.headings_deg = {0.0, 45.0};
@@ -128,7 +126,7 @@ TEST(ConcurrentSweep, GivesTheResultsOfOneFrequencyAfterAnotherInTheSameOrder) {
 
 TEST(ConcurrentSweep, OnlySmallSystemsAndOnlyWhatTheMemoryHolds) {
   SolverOptions options;  // automatic
-  const BoundarySurface small = small_hemisphere(options);
+  const BoundarySurface small = hemisphere_surface(options);
   const int threads = omp_get_max_threads();
   EXPECT_EQ(concurrent_frequencies(small, options, 10), threads);
   EXPECT_EQ(concurrent_frequencies(small, options, 1), 1);
@@ -137,10 +135,7 @@ TEST(ConcurrentSweep, OnlySmallSystemsAndOnlyWhatTheMemoryHolds) {
   options.memory_limit_bytes = 1.5 * influence_memory_bytes(small, group);
   EXPECT_EQ(concurrent_frequencies(small, options, 10), 1);
   // A large system: one at a time, its threads inside.
-  meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 2 * kConcurrentSystemSize;
-  const BoundarySurface large =
-      build_boundary_surface(meshes::generate_hemisphere(hemisphere), SolverOptions{});
+  const BoundarySurface large = hemisphere_surface(SolverOptions{}, 2 * kConcurrentSystemSize);
   ASSERT_GT(static_cast<long>(large.unknowns()), kConcurrentSystemSize);
   EXPECT_EQ(concurrent_frequencies(large, SolverOptions{}, 10), 1);
 }
@@ -171,10 +166,7 @@ void expect_identical(const FrequencyResult& a, const FrequencyResult& b) {
 // round differently with 1 and 2 threads) unless the sweep keeps them on one thread.
 TEST(SmallSystemSweep, IsBitForBitTheSameWhateverTheThreadsAndTheOtherFrequencies) {
   SolverOptions options;  // automatic
-  meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 400;
-  const BoundarySurface surface =
-      build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  const BoundarySurface surface = hemisphere_surface(options, 400);
   ASSERT_TRUE(single_threaded_systems(surface, options));
   SweepRequest request;
   request.omega = {0.8, 1.6};
@@ -212,10 +204,7 @@ TEST(IterativeSweep, OnCompressedOperatorsIsBitForBitTheSameWhateverTheThreadsAn
   options.method = SolveMethod::Iterative;
   options.compressed_above = 100;
   options.concurrent_frequencies = 1;  // one step at a time, the threads inside it
-  meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 400;
-  const BoundarySurface surface =
-      build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  const BoundarySurface surface = hemisphere_surface(options, 400);
   ASSERT_FALSE(single_threaded_systems(surface, options));
   SweepRequest request;
   request.omega = {0.8, 1.6};
@@ -244,10 +233,7 @@ TEST(IterativeSweep, OnCompressedOperatorsIsBitForBitTheSameWhateverTheThreadsAn
 TEST(IterativeSweep, StartsEachFrequencyOfAChainFromTheOneBeforeWhateverTheThreads) {
   SolverOptions options;
   options.method = SolveMethod::Iterative;
-  meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 200;
-  const BoundarySurface surface =
-      build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  const BoundarySurface surface = hemisphere_surface(options, 200);
   ASSERT_EQ(warm_start_chain(surface, options), kWarmStartChain);
   ASSERT_EQ(warm_start_chain(surface, SolverOptions{}), 1u) << "the direct method has no chains";
   SweepRequest request;
@@ -291,10 +277,7 @@ TEST(IterativeSweep, StartsEachFrequencyOfAChainFromTheOneBeforeWhateverTheThrea
 TEST(SweepUnits, EachFinishedUnitIsReportedOnceAndWholeAsTheSweepReturnsIt) {
   SolverOptions options;
   options.method = SolveMethod::Iterative;
-  meshes::HemisphereOptions hemisphere;
-  hemisphere.panels = 200;
-  const BoundarySurface surface =
-      build_boundary_surface(meshes::generate_hemisphere(hemisphere), options);
+  const BoundarySurface surface = hemisphere_surface(options, 200);
   SweepRequest request;
   for (std::size_t k = 0; k < 2 * kWarmStartChain + 1; ++k) request.omega.push_back(0.4 + 0.2 * k);
   request.headings_deg = {0.0};
