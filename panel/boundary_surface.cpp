@@ -65,6 +65,11 @@ meshes::Mesh prepared(const meshes::Mesh& input, bool keep_symmetry, const Solve
     throw InputError(mesh.name, 0, "panels", "the mesh has no wetted body panels");
   }
   const bool has_lid = mesh.count(meshes::PanelKind::Lid) > 0;
+  if (has_lid && options.remove_irregular_frequencies && options.lid_panel_size > 0.0) {
+    throw InputError(mesh.name, 0, "lid_panel_size",
+                     "the mesh has its own " + std::to_string(mesh.count(meshes::PanelKind::Lid)) +
+                         " lid panels: a lid panel size applies to a generated lid only");
+  }
   if (options.remove_irregular_frequencies && !has_lid) {
     meshes::LidOptions lid_options;
     lid_options.panel_size =

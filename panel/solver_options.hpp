@@ -53,7 +53,8 @@ struct SolverOptions {
   // when it has them, else a lid generated from the waterline (extended boundary integral
   // equation, see panel/influence_matrices.hpp).
   bool remove_irregular_frequencies = true;
-  // Size of generated lid panels (m); 0 = the median size of the body panels.
+  // Size of generated lid panels (m); 0 = twice the median size of the body panels
+  // (panel/boundary_surface.cpp, kLidSizeFactor).
   double lid_panel_size = 0.0;
   // Target relative error of the quadrature of the wave part over one panel.
   double quadrature_tolerance = 1e-4;

@@ -123,6 +123,7 @@ run::RunSpec spec_from_objects(const py::kwargs& k) {
     body.quadratic_damping = get("quadratic_damping").cast<Eigen::VectorXd>();
   if (has("wave_amplitude")) spec.wave_amplitude = get("wave_amplitude").cast<double>();
   if (has("lid")) spec.remove_irregular_frequencies = get("lid").cast<bool>();
+  if (has("lid_panel_size")) spec.lid_panel_size = get("lid_panel_size").cast<double>();
   if (has("limits")) spec.frequency_limits = get("limits").cast<bool>();
   if (has("drift")) spec.mean_drift = get("drift").cast<bool>();
   if (has("method")) {

@@ -327,8 +327,14 @@ void read_field_points(const TomlReader& r, const toml::table& root, RunSpec& sp
 
 void read_solver_and_output(const TomlReader& r, const toml::table& root, RunSpec& spec) {
   if (const toml::table* t = r.table(root, "", "solver")) {
-    r.only_keys(*t, "solver", {"lid", "limits", "hydrostatics", "drift", "method"});
+    r.only_keys(*t, "solver", {"lid", "lid_panel_size", "limits", "hydrostatics", "drift", "method"});
     if (auto lid = r.boolean(*t, "solver", "lid")) spec.remove_irregular_frequencies = *lid;
+    if (auto size = r.positive(*t, "solver", "lid_panel_size", "m")) {
+      if (!spec.remove_irregular_frequencies) {
+        r.fail(*t->get("lid_panel_size"), "solver.lid_panel_size", "sizes a generated lid: it needs lid = true");
+      }
+      spec.lid_panel_size = *size;
+    }
     if (auto limits = r.boolean(*t, "solver", "limits")) spec.frequency_limits = *limits;
     if (auto drift = r.boolean(*t, "solver", "drift")) spec.mean_drift = *drift;
     if (auto method = r.choice(*t, "solver", "method", &panel::solve_method_from_string)) {
@@ -417,6 +423,10 @@ void validate(const RunSpec& spec) {
     require(k == 0 || spec.omega[k] > spec.omega[k - 1], "frequencies",
             "must be ascending and distinct");
   }
+  require(std::isfinite(spec.lid_panel_size) && spec.lid_panel_size >= 0.0, "solver.lid_panel_size",
+          "must be >= 0 m (0: twice the median body panel)");
+  require(spec.lid_panel_size == 0.0 || spec.remove_irregular_frequencies, "solver.lid_panel_size",
+          "sizes a generated lid: it needs lid = true");
   require(!spec.headings_deg.empty(), "headings", "at least one heading is needed");
   for (const double beta : spec.headings_deg) {
     require(beta >= -360.0 && beta <= 360.0, "headings",

@@ -159,6 +159,7 @@ struct RunSpec {
   std::vector<double> headings_deg;  // in [-360, 360]
   double wave_amplitude = 1.0;         // m
   bool remove_irregular_frequencies = true;
+  double lid_panel_size = 0.0;  // m, of a generated lid ([solver] lid_panel_size); 0 = automatic
   bool frequency_limits = true;
   bool mean_drift = false;  // [solver] drift: the mean drift force, far and near field
   panel::SolveMethod solver_method = panel::SolveMethod::Auto;  // [solver] method; WAMIT's ISOLVE

@@ -490,6 +490,7 @@ PreparedRun prepare_run(const RunSpec& spec, RunResult& result) {
   options.use_symmetry = std::all_of(spec.bodies.begin(), spec.bodies.end(),
                                      [](const BodySpec& body) { return body.mesh.use_symmetry; });
   options.remove_irregular_frequencies = spec.remove_irregular_frequencies;
+  options.lid_panel_size = spec.lid_panel_size;
   options.method = spec.solver_method;
   options.validate();
   panel::BoundarySurface surface = several ? panel::build_boundary_surface(placed, options)

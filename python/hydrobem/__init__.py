@@ -107,7 +107,7 @@ _ARRAYS = {"cog": ("mass.cog", None), "gyration_radii": ("mass.gyration_radii", 
 def solve(run=None, *, mesh=None, omega=None, headings=None, depth=None, rho=None, g=None,
           mass=None, cog=None, gyration_radii=None, inertia=None, external_damping=None,
           external_stiffness=None, quadratic_damping=None, wave_amplitude=None, lid=None,
-          limits=None, drift=None, method=None, symmetry=None, hydrostatics=None, field_points=None,
+          lid_panel_size=None, limits=None, drift=None, method=None, symmetry=None, hydrostatics=None, field_points=None,
           field_velocities=None, prefix=None, formats=None, title=None, output=None,
           quiet=False, write=True):
     """The frequency-domain solve of `hydrobem solve`, as an xarray Dataset in Capytaine's layout
@@ -120,7 +120,8 @@ def solve(run=None, *, mesh=None, omega=None, headings=None, depth=None, rho=Non
     `depth` (m, math.inf = deep, the default), rho (1025), g (9.80665), `mass` (kg, default
     rho V), `cog` (m), `gyration_radii` (m, about the COG) or `inertia` (3x3 kg m^2 about the
     COG), 6x6 `external_damping` and `external_stiffness`, 6 `quadratic_damping` with
-    `wave_amplitude` (m, 1), `lid` (remove irregular frequencies, True), `limits` (A(0), A(inf),
+    `wave_amplitude` (m, 1), `lid` (remove irregular frequencies, True), `lid_panel_size` (m, of
+    a generated lid: twice the median body panel by default), `limits` (A(0), A(inf),
     True), `drift` (mean drift, False), `method` (the linear solver: "auto", the default,
     "direct" or "iterative"), `symmetry` (solve on the mesh's symmetry planes, True),
     `hydrostatics` ("exact" | "centroid"), `field_points` ((P, 3) m, z <= 0) and

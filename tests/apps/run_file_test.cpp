@@ -71,6 +71,10 @@ const BadRunFile kBadRunFiles[] = {
      "must have 3 numbers, not 2"},
     {"StiffnessMatrixWithTooFewRows", 11, "values = [0.0]\n[stiffness]\nexternal = [[1, 2]]", 13,
      "stiffness.external", "6 rows of 6 numbers"},
+    {"NonPositiveLidPanelSize", 11, "values = [0.0]\n[solver]\nlid_panel_size = 0.0", 13,
+     "solver.lid_panel_size", "must be > 0 m"},
+    {"LidPanelSizeWithoutALid", 11, "values = [0.0]\n[solver]\nlid = false\nlid_panel_size = 0.3", 14,
+     "solver.lid_panel_size", "needs lid = true"},
     {"UnknownOutputFormat", 11, "values = [0.0]\n[output]\nformats = [\"csv\", \"pdf\"]", 13, "output.formats",
      "\"pdf\" is not one of"},
 };
@@ -103,6 +107,36 @@ TEST(RunFile, ValidRunFileReadsWithItsFrequenciesInRadiansPerSecond) {
   EXPECT_TRUE(std::isinf(spec.depth));
   EXPECT_EQ(spec.output_folder, folder / "results");
   EXPECT_EQ(spec.output_prefix, "bad");
+}
+
+// [solver] lid_panel_size reaches the generated lid: the .out's free-surface panel count falls as
+// the size grows, the default (twice the median body panel) in between.
+TEST(RunFile, ALidPanelSizeSizesTheGeneratedLid) {
+  const auto folder = scratch_folder();
+  auto lid_panels = [&](const std::string& size_line) {
+    const auto path = folder / "lid.toml";
+    std::ofstream(path) << "[mesh]\ngenerator = \"hemisphere\"\npanels = 400\n"
+                        << "[frequencies]\nunit = \"rad/s\"\nvalues = [1.0]\n[headings]\nvalues = [0.0]\n"
+                        << "[solver]\nlimits = false\n" << size_line << "\n"
+                        << "[output]\nformats = [\"wamit\"]\n"
+                        << "[mass]\ncog = [0.0, 0.0, -0.2]\ngyration_radii = [0.5, 0.5, 0.5]\n";
+    if (!size_line.empty()) {
+      EXPECT_DOUBLE_EQ(run::read_run_file(path).lid_panel_size, std::stod(size_line.substr(17)));
+    }
+    const CommandResult r = run_hydrobem("solve --quiet \"" + path.string() + "\"", folder);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string out = read_text(folder / "results/lid.out");
+    const std::string label = "Free surface panels:";
+    const auto at = out.find(label);
+    EXPECT_NE(at, std::string::npos) << out;
+    return at == std::string::npos ? 0 : std::stoi(out.substr(at + label.size()));
+  };
+  const int fine = lid_panels("lid_panel_size = 0.15");
+  const int automatic = lid_panels("");
+  const int coarse = lid_panels("lid_panel_size = 0.8");
+  EXPECT_GT(fine, automatic);
+  EXPECT_GT(automatic, coarse);
+  EXPECT_GT(coarse, 0);
 }
 
 TEST(RunFile, HertzAndPeriodRangesBecomeAscendingOmega) {

@@ -310,7 +310,9 @@ TEST(SweepUnits, EachFinishedUnitIsReportedOnceAndWholeAsTheSweepReturnsIt) {
                            [&](std::size_t unit, const SweepResult& part) { units.emplace(unit, part); }),
                Cancelled);
   for (const auto& [unit, part] : units) {
-    if (unit >= 2) EXPECT_EQ(part.solved.size(), unit < 4 ? kWarmStartChain : 1u) << "unit " << unit;
+    if (unit >= 2) {
+      EXPECT_EQ(part.solved.size(), unit < 4 ? kWarmStartChain : 1u) << "unit " << unit;
+    }
   }
   // 5 frequency steps done when it is asked for, at most one more under way on each thread: the
   // two chains of 4 cannot both be finished.

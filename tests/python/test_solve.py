@@ -201,6 +201,8 @@ def test_ctrl_c_during_a_solve_stops_it_between_frequencies_writing_nothing(tmp_
     ({"field_points": [[0.0, 0.0, 1.0]]}, "field_points.points"),
     ({"formats": ["excel"]}, "output.formats"), ({"mesh": None}, "mesh"),
     ({"method": "lu"}, "solver.method"),
+    ({"lid_panel_size": -0.1}, "solver.lid_panel_size"),
+    ({"lid": False, "lid_panel_size": 0.3}, "solver.lid_panel_size"),
     ({"run": "x.toml"}, "run"),
 ])
 def test_bad_objects_are_input_errors_naming_the_run_file_key(arguments, field):
