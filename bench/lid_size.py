@@ -112,7 +112,8 @@ def main():
     rows = hulme_rows(os.path.join(root, "tests/data/analytic/hulme1982_hemisphere.csv"))
     kas = sorted({r[1] for r in rows})
     print(f"mesh {args.mesh}: median body panel {median:.4f} m; {args.hydrobem}")
-    print("| lid size factor | lid panels | Hulme RMS | worst vs Hulme | largest change vs the first factor's lid | wall, peers' run (s) |")
+    print("| lid size factor | lid panels | Hulme RMS | worst vs Hulme "
+          "| largest change vs the first factor's lid | wall, peers' run (s) |")
     print("|---|---|---|---|---|---|")
     reference = None
     with tempfile.TemporaryDirectory() as work:

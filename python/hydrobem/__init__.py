@@ -107,9 +107,9 @@ _ARRAYS = {"cog": ("mass.cog", None), "gyration_radii": ("mass.gyration_radii", 
 def solve(run=None, *, mesh=None, omega=None, headings=None, depth=None, rho=None, g=None,
           mass=None, cog=None, gyration_radii=None, inertia=None, external_damping=None,
           external_stiffness=None, quadratic_damping=None, wave_amplitude=None, lid=None,
-          lid_panel_size=None, limits=None, drift=None, method=None, symmetry=None, hydrostatics=None, field_points=None,
-          field_velocities=None, prefix=None, formats=None, title=None, output=None,
-          quiet=False, write=True):
+          lid_panel_size=None, limits=None, drift=None, method=None, symmetry=None,
+          hydrostatics=None, field_points=None, field_velocities=None, prefix=None, formats=None,
+          title=None, output=None, quiet=False, write=True):
     """The frequency-domain solve of `hydrobem solve`, as an xarray Dataset in Capytaine's layout
     (the variables, names and conventions of the .nc file the command line writes).
 

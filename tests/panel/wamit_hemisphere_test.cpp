@@ -8,6 +8,7 @@
 #include <cmath>
 #include <complex>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "meshes/gdf_io.hpp"
@@ -89,19 +90,20 @@ TEST_F(WamitHemisphere, WithoutLidTheHeaveSpikeAtTheIrregularFrequencyShowsAsInW
   EXPECT_GT((spiked.added_mass(2, 2) - clean.added_mass(2, 2)) * (wamit_a33 - clean.added_mass(2, 2)), 0.0);
 }
 
-// `lid_panel_size` ([solver] lid_panel_size) sizes the generated lid: lids of half and twice the
-// default size (twice the median body panel, 0.37 m on this mesh) have more and fewer panels, and each
-// removes the heave spike at K R = 2.55 alike: A33 within 1 % of the default lid's (the spike
-// is more than 2 %; the lid's own discretisation error at the irregular frequency is what the
-// 1 % allows: 0.1-0.2 % was measured between lids of 1, 2 and 4 median sizes on the peers'
-// 968-panel hemisphere, bench/RESULTS.md). A mesh that has its own lid is refused a size.
+// `lid_panel_size` ([solver] lid_panel_size) sizes the generated lid: lids of about half and
+// twice the default size (twice the median body panel, 0.37 m on this mesh) have more and fewer
+// panels, and each removes the heave spike at K R = 2.55 alike: A33 within 1 % of the default
+// lid's (the spike is more than 2 %; the lid's own discretisation error at the irregular
+// frequency is what the 1 % allows: 0.1-0.2 % was measured between lids of 1, 2 and 4 median
+// sizes on the peers' 968-panel hemisphere, bench/RESULTS.md). A mesh that has its own lid is
+// refused a size.
 TEST_F(WamitHemisphere, AGeneratedLidOfHalfOrTwiceTheDefaultSizeRemovesTheSpikeAlike) {
   const double omega = wamit_->omega[wamit_index(std::sqrt(2.55 * kG))];
   SolverOptions with_lid = options_;
   with_lid.remove_irregular_frequencies = true;
   const BoundarySurface default_lid = build_boundary_surface(*mesh_, with_lid);
   const double a33 = solve_frequency(default_lid, omega, {0.0}, with_lid).added_mass(2, 2);
-  std::size_t previous_count = 1000000;
+  std::vector<std::size_t> counts;  // of the 0.16 m and the 0.64 m lids' panels
   for (double size : {0.16, 0.64}) {
     SCOPED_TRACE("lid panel size " + std::to_string(size) + " m");
     SolverOptions sized = with_lid;
@@ -112,13 +114,12 @@ TEST_F(WamitHemisphere, AGeneratedLidOfHalfOrTwiceTheDefaultSizeRemovesTheSpikeA
     lid_options.panel_size = size;
     const meshes::Mesh full_lid = meshes::add_lid(meshes::expand_symmetry(*mesh_), lid_options);
     EXPECT_EQ(surface.lid.count() * surface.symmetry.copies(), full_lid.count(meshes::PanelKind::Lid));
-    EXPECT_LT(surface.lid.count(), previous_count);
-    previous_count = surface.lid.count();
+    counts.push_back(surface.lid.count());
     const double sized_a33 = solve_frequency(surface, omega, {0.0}, sized).added_mass(2, 2);
     EXPECT_NEAR(sized_a33, a33, 0.01 * a33);
   }
-  EXPECT_LT(default_lid.lid.count(), 1000000u);
-  EXPECT_GT(default_lid.lid.count(), previous_count);  // the 0.64 m lid is coarser than the default
+  EXPECT_GT(counts[0], default_lid.lid.count());
+  EXPECT_GT(default_lid.lid.count(), counts[1]);
 
   SolverOptions sized = with_lid;
   sized.lid_panel_size = 0.3;
