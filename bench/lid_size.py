@@ -13,7 +13,7 @@ lid_panel_size`; F = 0: no lid) it solves the mesh
     limits, WAMIT output): the best wall time of REPEATS (default 3).
 
 Usage, from the repository root after a Release build:
-    python3 bench/lid_size.py [--hydrobem build/apps/hydrobem] [--mesh PATH.gdf] [--factors 1,2,3,4,0]
+    python3 bench/lid_size.py [--hydrobem build/apps/hydrobem] [--mesh PATH.gdf] [--factors 1,2,3,4,6,0]
 """
 import argparse
 import math
