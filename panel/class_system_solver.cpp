@@ -15,8 +15,9 @@ namespace hydrobem::panel {
 ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const SymmetryGroup& group,
                                      const GreenFunctionChoice& green,
                                      const std::vector<Eigen::MatrixXd>& source_multipliers,
-                                     const SolverOptions& options)
-    : surface_(surface), group_(group), green_(green), options_(options) {
+                                     const SolverOptions& options,
+                                     const RankineInfluences* rankine)
+    : surface_(surface), group_(group), green_(green), rankine_(rankine), options_(options) {
   const long unknowns = system_unknowns(surface, green);
   if (solves_iteratively(options, unknowns)) {
     if (options.method == SolveMethod::Auto) source_multipliers_ = source_multipliers;
@@ -29,7 +30,8 @@ ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const Symme
     }
     report_.max_residual = 0.0;
   } else {
-    systems_ = assemble_influence_matrices(surface, group, green, source_multipliers);
+    systems_ = rankine ? assemble_influence_matrices(surface, group, green, source_multipliers, *rankine)
+                       : assemble_influence_matrices(surface, group, green, source_multipliers);
     report_.method = SolveMethod::Direct;
     const auto n = static_cast<double>(unknowns);
     report_.operator_memory_bytes =
@@ -39,7 +41,9 @@ ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const Symme
 
 void ClassSystemSolver::assemble_dense() {
   operators_.clear();  // the later classes' right-hand sides come from the dense assembly
-  systems_ = assemble_influence_matrices(surface_, group_, green_, source_multipliers_);
+  systems_ = rankine_ ? assemble_influence_matrices(surface_, group_, green_, source_multipliers_,
+                                                    *rankine_)
+                     : assemble_influence_matrices(surface_, group_, green_, source_multipliers_);
   source_multipliers_.clear();
   const auto n = static_cast<double>(system_unknowns(surface_, green_));
   report_.operator_memory_bytes +=

@@ -42,11 +42,12 @@ struct SolverReport {
 class ClassSystemSolver {
  public:
   // Assembles (direct) or builds the operators of (iterative) every class's system;
-  // source_multipliers[c] as for assemble_influence_matrices.
+  // source_multipliers[c] as for assemble_influence_matrices. `rankine`, when given (Kind::Wave,
+  // built for this surface and group), holds the dense matrices' Rankine parts.
   ClassSystemSolver(const BoundarySurface& surface, const SymmetryGroup& group,
                     const GreenFunctionChoice& green,
                     const std::vector<Eigen::MatrixXd>& source_multipliers,
-                    const SolverOptions& options);
+                    const SolverOptions& options, const RankineInfluences* rankine = nullptr);
 
   // S times class c's source multipliers: (Nb + Nl) x m_c.
   const Eigen::MatrixXcd& source_product(int cls) const;
@@ -67,6 +68,7 @@ class ClassSystemSolver {
   const SymmetryGroup& group_;
   GreenFunctionChoice green_;
   std::vector<Eigen::MatrixXd> source_multipliers_;  // kept for Auto's fallback only
+  const RankineInfluences* rankine_;
   SolverOptions options_;
   std::vector<ClassSystem> systems_;      // direct
   std::vector<ClassOperator> operators_;  // iterative

@@ -149,7 +149,8 @@ void check_memory(const BoundarySurface& surface, const SolverOptions& options) 
 
 FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
                                 const std::vector<double>& headings_deg,
-                                const SolverOptions& options, const FrequencyResult* previous) {
+                                const SolverOptions& options, const FrequencyResult* previous,
+                                const RankineInfluences* rankine) {
   HYDROBEM_VERIFY(omega > 0.0, "omega = " << omega);
   const SymmetryGroup group(surface.symmetry);
   GreenFunctionChoice green;
@@ -159,7 +160,8 @@ FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
   green.quadrature_tolerance = options.quadrature_tolerance;
   const auto class_modes = modes_by_class(group, surface.modes());
   // The radiation right-hand sides -S n_j come out of the assembly; S itself is never stored.
-  ClassSystemSolver systems(surface, group, green, class_normals(surface, class_modes), options);
+  ClassSystemSolver systems(surface, group, green, class_normals(surface, class_modes), options,
+                            rankine);
 
   const Eigen::Index nb = static_cast<Eigen::Index>(surface.body.count());
   const Eigen::Index n = static_cast<Eigen::Index>(surface.unknowns());

@@ -49,11 +49,14 @@ struct FrequencyResult {
 // singular or the iterative solver does not converge, InputError when the run would not fit in
 // memory. With the iterative method, `previous` (a solved frequency of the same surface and
 // headings, e.g. the one before in a sweep) gives GMRES its start: its potentials on the body,
-// zero on the lid (where the exact solution vanishes, panel/influence_matrices.hpp).
+// zero on the lid (where the exact solution vanishes, panel/influence_matrices.hpp). `rankine`,
+// when given (built for `surface` and its symmetry), holds the dense matrices' Rankine parts,
+// computed once for all of a sweep's frequencies.
 FrequencyResult solve_frequency(const BoundarySurface& surface, double omega,
                                 const std::vector<double>& headings_deg,
                                 const SolverOptions& options,
-                                const FrequencyResult* previous = nullptr);
+                                const FrequencyResult* previous = nullptr,
+                                const RankineInfluences* rankine = nullptr);
 
 // Added mass in the limits K -> 0 (Kind::ZeroFrequency) or K -> inf (Kind::InfiniteFrequency),
 // modes x modes.

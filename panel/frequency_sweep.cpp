@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <new>
 #include <optional>
 #include <vector>
@@ -83,6 +84,17 @@ int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& 
   return std::max(1, std::min({wanted, threads, fit, static_cast<int>(units)}));
 }
 
+bool keeps_rankine_parts(const BoundarySurface& surface, const SolverOptions& options,
+                         std::size_t frequencies, int concurrent) {
+  GreenFunctionChoice wave;
+  wave.kind = GreenFunctionChoice::Kind::Wave;
+  if (frequencies < 2 || solves_iteratively(options, system_unknowns(surface, wave))) return false;
+  const SymmetryGroup group(surface.symmetry);
+  return RankineInfluences::memory_bytes(surface, group) +
+             concurrent * influence_memory_bytes(surface, group) <=
+         memory_limit_bytes(options);
+}
+
 SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& request,
                         const SolverOptions& options, const SweepProgress& progress,
                         const Cancellation* cancel, const SweepUnitDone& unit_done) {
@@ -112,6 +124,11 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
   const bool one_thread_each = single_threaded_systems(surface, options);
   const int concurrent = concurrent_frequencies(surface, options, static_cast<std::size_t>(unit_count));
   const OneBlasThread blas_threads(one_thread_each);
+  // Built on all the threads before the first step: the limits do not use it.
+  const std::unique_ptr<const RankineInfluences> rankine =
+      keeps_rankine_parts(surface, options, frequencies, concurrent)
+          ? std::make_unique<const RankineInfluences>(surface, SymmetryGroup(surface.symmetry))
+          : nullptr;
   std::vector<Outcome> outcomes(total);
   std::atomic<bool> stop{false};  // an error that ends the sweep: start no further step
   // schedule(dynamic, 1) hands the units out in request order, so those started when a
@@ -153,7 +170,8 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
           if (source && outcomes[limits.size() + *source].solved) {
             before = &*outcomes[limits.size() + *source].solved;
           }
-          outcome.solved = solve_frequency(surface, omega, request.headings_deg, options, before);
+          outcome.solved =
+              solve_frequency(surface, omega, request.headings_deg, options, before, rankine.get());
         } catch (const NumericalError& e) {
           outcome.failed = FailedFrequency{omega, e.what()};
         } catch (const std::bad_alloc&) {

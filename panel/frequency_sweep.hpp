@@ -20,6 +20,11 @@
 // frequency depends on the request alone, never on the threads or on how a run shares its
 // frequencies among processes (run/frequency_distribution.hpp gives whole chains to each rank).
 //
+// The frequencies' dense matrices share their Rankine parts (1/r + 1/r', panel/influence_matrices.hpp
+// RankineInfluences): a sweep of two or more frequencies solved by the dense LU computes them once,
+// before the first frequency, when they fit in memory beside the frequencies' own matrices
+// (keeps_rankine_parts); the matrices are the same bits either way.
+//
 // A small system's results therefore do not depend on the thread count, nor on the chains other
 // than its own, so a run may spread its chains over processes and still write the bytes of one;
 // a large one's do, at round-off, since OpenBLAS's threaded LU and products round differently
@@ -114,5 +119,11 @@ SweepThreads sweep_threads(const BoundarySurface& surface, const SolverOptions& 
 // these options and `units` units.
 int concurrent_frequencies(const BoundarySurface& surface, const SolverOptions& options,
                            std::size_t units);
+
+// Whether solve_sweep keeps the Rankine parts of the dense matrices for its `frequencies`
+// frequencies, `concurrent` of them at once: with two or more frequencies on the dense LU, when
+// the kept parts and the concurrent frequencies' matrices fit in memory_limit_bytes(options).
+bool keeps_rankine_parts(const BoundarySurface& surface, const SolverOptions& options,
+                         std::size_t frequencies, int concurrent);
 
 }  // namespace hydrobem::panel

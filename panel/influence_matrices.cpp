@@ -80,13 +80,45 @@ class InfluenceAssembler {
   // `terms`, when given, are the wave terms at (x, area centroid of b) and b takes the deep-water
   // centroid rule there (uses_centroid_rule).
   Influence entry(std::size_t b, const Vec3& x, bool self, const green::WaveTerms* terms) const {
+    Influence e = rankine_entry(b, x, self);
+    add_frequency_part(b, x, self, terms, e);
+    return e;
+  }
+
+  // The part of entry() that does not depend on the frequency, real: the Rankine potentials of a
+  // body panel, 1/r + 1/r' (1/r - 1/r' in the infinite-frequency limit), and 2 (1/r) of a lid
+  // panel's S (1/r = 1/r' on z = 0). What RankineInfluences keeps for every frequency.
+  Influence rankine_entry(std::size_t b, const Vec3& x, bool self) const {
     const std::size_t nb = surface_.body.count();
-    if (b < nb) return body_panel(b, x, self, terms);
-    return {lid_panel(b - nb, x, self, terms), Complex(0.0, 0.0)};
+    if (b >= nb) {
+      const std::size_t l = b - nb;
+      const double source = self ? green::rankine_self_influence(surface_.lid.flat[l]).source
+                                 : rankine(surface_.lid, l, x).source;
+      return {Complex(2.0 * source, 0.0), Complex(0.0, 0.0)};
+    }
+    // 1/r exactly near the panel, its quadrupole multipole beyond kExactRankineDistance sizes;
+    // the free-surface image 1/r' as the integral at the point reflected about z = 0
+    // (green/rankine_panel.hpp).
+    const green::RankinePotentials direct =
+        self ? to_potentials(green::rankine_self_influence(surface_.body.flat[b])) : rankine(b, x);
+    const green::RankinePotentials image = image_rankine(b, x, direct);
+    return {direct.source + image_sign_ * image.source, direct.dipole + image_sign_ * image.dipole};
+  }
+
+  // The rest of entry(), added to its Rankine part `e`: the wave part at a finite frequency, the
+  // sea-bed terms of a finite-depth limit.
+  void add_frequency_part(std::size_t b, const Vec3& x, bool self, const green::WaveTerms* terms,
+                          Influence& e) const {
+    const std::size_t nb = surface_.body.count();
+    if (b < nb) {
+      add_body_frequency_part(b, x, terms, e);
+    } else if (green_.kind == GreenFunctionChoice::Kind::Wave) {
+      e.S += lid_wave_part(b - nb, x, self, terms);
+    }
   }
 
   // Whether the wave part of column panel b at the non-self field point x is the deep-water
-  // centroid rule (the same tests as body_panel and lid_panel make).
+  // centroid rule (the same tests as wave_part and lid_wave_part make).
   bool uses_centroid_rule(std::size_t b, const Vec3& x) const {
     if (green_.kind != GreenFunctionChoice::Kind::Wave || finite_) return false;
     const std::size_t nb = surface_.body.count();
@@ -105,16 +137,10 @@ class InfluenceAssembler {
     return centroid_wave_terms(x, set.multipole[b < nb ? b : b - nb].centroid, green_.K);
   }
 
-  // entry(b, x, false, &terms) in two parts, for a pair that uses_centroid_rule: the entry without
-  // its wave part, and the centroid rule's inputs appended to `batch` (returns their index). Once
-  // the batch is evaluated, add_wave_part(b, batch, index, entry) gives entry() its bits.
-  Influence entry_without_wave(std::size_t b, const Vec3& x) const {
-    const std::size_t nb = surface_.body.count();
-    if (b >= nb) return {2.0 * rankine(surface_.lid, b - nb, x).source, Complex(0.0, 0.0)};
-    const green::RankinePotentials direct = rankine(b, x);
-    const green::RankinePotentials image = image_rankine(b, x, direct);
-    return {direct.source + image_sign_ * image.source, direct.dipole + image_sign_ * image.dipole};
-  }
+  // entry(b, x, false, &terms) in two parts, for a pair that uses_centroid_rule: its Rankine part
+  // rankine_entry(b, x, false), and the centroid rule's inputs appended to `batch` (returns their
+  // index). Once the batch is evaluated, add_wave_part(b, batch, index, entry) gives entry() its
+  // bits.
   int add_centroid_rule(std::size_t b, const Vec3& x, const green::WaveTerms& terms,
                         WaveCentroidBatch& batch) const {
     const std::size_t nb = surface_.body.count();
@@ -132,24 +158,16 @@ class InfluenceAssembler {
   }
 
  private:
-  // Influence of body panel j at the field point x (self = x is panel j's own centroid).
-  Influence body_panel(std::size_t j, const Vec3& x, bool self, const green::WaveTerms* terms) const {
-    const green::FlatPanel& panel = surface_.body.flat[j];
-    const auto& corners = surface_.body.corners[j];
+  // The frequency's part of body panel j's influence at the field point x, added to its Rankine
+  // part `e`: the wave part (Kind::Wave), or a finite-depth limit's sea-bed terms.
+  void add_body_frequency_part(std::size_t j, const Vec3& x, const green::WaveTerms* terms,
+                               Influence& e) const {
     const double size = surface_.body.size[j];
-    // Rankine part: 1/r and the free-surface image 1/r' (the integral at the point reflected
-    // about z = 0, green/rankine_panel.hpp). Exact near the panel, its quadrupole multipole
-    // beyond kExactRankineDistance sizes.
-    const green::RankinePotentials direct =
-        self ? to_potentials(green::rankine_self_influence(panel)) : rankine(j, x);
-    const green::RankinePotentials image = image_rankine(j, x, direct);
-    Influence out;
-    out.S = direct.source + image_sign_ * image.source;
-    out.D = direct.dipole + image_sign_ * image.dipole;
     if (green_.kind == GreenFunctionChoice::Kind::Wave) {
-      const Eigen::Vector2cd wave = wave_part(j, corners, surface_.body.normal[j], size, x, terms);
-      out.S += wave[0];
-      out.D += wave[1];
+      const Eigen::Vector2cd wave =
+          wave_part(j, surface_.body.corners[j], surface_.body.normal[j], size, x, terms);
+      e.S += wave[0];
+      e.D += wave[1];
     }
     if (limit_) {
       // Finite depth limits (green/finite_depth_limits.hpp): the sea-bed image 1/r2 exactly (the
@@ -157,17 +175,15 @@ class InfluenceAssembler {
       const green::RankinePotentials bottom =
           rankine(j, green::reflect_about_horizontal_plane(x, -limit_->depth()));
       const Eigen::Vector2d rest = limit_remainder(j, surface_.body.normal[j], size, x);
-      out.S += bottom.source + rest[0];
-      out.D += bottom.dipole + rest[1];
+      e.S += bottom.source + rest[0];
+      e.D += bottom.dipole + rest[1];
     }
-    return out;
   }
 
-  // int_{lid panel l} G(x, xi) dS with xi on z = 0, where 1/r = 1/r': 2 S_rankine + wave part.
-  Complex lid_panel(std::size_t l, const Vec3& x, bool self, const green::WaveTerms* terms) const {
+  // The wave part of int_{lid panel l} G(x, xi) dS with xi on z = 0 (its Rankine part, where
+  // 1/r = 1/r', is rankine_entry's 2 S_rankine).
+  Complex lid_wave_part(std::size_t l, const Vec3& x, bool self, const green::WaveTerms* terms) const {
     const green::FlatPanel& panel = surface_.lid.flat[l];
-    const double rankine_source = self ? green::rankine_self_influence(panel).source
-                                       : rankine(surface_.lid, l, x).source;
     const auto& corners = surface_.lid.corners[l];
     auto integrand = [&](const Vec3& xi) { return wave_green(x, xi); };
     // Both points on the free surface (a lid row): Re G_wave = -2K ln R + a remainder with
@@ -226,7 +242,7 @@ class InfluenceAssembler {
           break;
       }
     }
-    return 2.0 * rankine_source + wave;
+    return wave;
   }
 
   // The weighted sum of f over the order^2 points of a stored Gauss rule.
@@ -518,12 +534,107 @@ struct Nodes {
   std::vector<char> reciprocal;
 };
 
-// The assembly, storing S or (multipliers given) only its products with them.
-std::vector<ClassSystem> assemble(const BoundarySurface& surface, const SymmetryGroup& group,
-                                  const GreenFunctionChoice& green,
-                                  const std::vector<Eigen::MatrixXd>* multipliers);
+// The tile pairs (I, J), J >= I, of an n x n grid, in the order the assembly hands them out.
+std::vector<std::array<Eigen::Index, 2>> tile_pairs(Eigen::Index n) {
+  const Eigen::Index tiles = (n + kTile - 1) / kTile;
+  std::vector<std::array<Eigen::Index, 2>> pairs;
+  for (Eigen::Index I = 0; I < tiles; ++I) {
+    for (Eigen::Index J = I; J < tiles; ++J) pairs.push_back({I, J});
+  }
+  return pairs;
+}
+
+// One entry's Rankine part (InfluenceAssembler::rankine_entry: real).
+struct RankinePart {
+  double S, D;
+};
 
 }  // namespace
+
+// The Rankine parts of the tile pairs' entries, laid out as the assembly's tile values:
+// [pair][direction][image][local column][local row] (direction 0: tile (I, J), 1: tile (J, I);
+// a diagonal tile's second direction unused).
+struct RankineInfluences::Impl {
+  const BoundarySurface* surface = nullptr;
+  Eigen::Index n = 0;
+  int classes = 0;
+  std::vector<RankinePart> values;
+  static std::size_t tile_values(int classes) {
+    return 2 * static_cast<std::size_t>(classes) * static_cast<std::size_t>(kTile * kTile);
+  }
+  // The values of tile pair p in direction d, image m.
+  std::size_t offset(std::size_t p, int d, int m) const {
+    return p * tile_values(classes) +
+           static_cast<std::size_t>(d * classes + m) * static_cast<std::size_t>(kTile * kTile);
+  }
+  const RankinePart* tile(std::size_t p, int d, int m) const { return values.data() + offset(p, d, m); }
+  RankinePart* tile(std::size_t p, int d, int m) { return values.data() + offset(p, d, m); }
+};
+
+namespace {
+
+// The assembly, storing S or (multipliers given) only its products with them, with the Rankine
+// parts from `rankine` when given.
+std::vector<ClassSystem> assemble(const BoundarySurface& surface, const SymmetryGroup& group,
+                                  const GreenFunctionChoice& green,
+                                  const std::vector<Eigen::MatrixXd>* multipliers,
+                                  const RankineInfluences::Impl* rankine);
+
+// Any Kind::Wave choice: the Rankine parts do not depend on K or the depth.
+GreenFunctionChoice rankine_choice() {
+  GreenFunctionChoice choice;
+  choice.kind = GreenFunctionChoice::Kind::Wave;
+  choice.K = 1.0;
+  return choice;
+}
+
+}  // namespace
+
+RankineInfluences::RankineInfluences(const BoundarySurface& surface, const SymmetryGroup& group)
+    : impl_(std::make_unique<Impl>()) {
+  const GreenFunctionChoice choice = rankine_choice();
+  const Nodes nodes(surface, group, choice);
+  const InfluenceAssembler assembler(surface, choice);
+  const auto pairs = tile_pairs(nodes.n);
+  Impl& impl = *impl_;
+  impl.surface = &surface;
+  impl.n = nodes.n;
+  impl.classes = nodes.classes;
+  impl.values.resize(pairs.size() * Impl::tile_values(nodes.classes));
+  const Eigen::Index n = nodes.n;
+  // The assembly's loop over the tile pairs (assemble), with the Rankine parts alone.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const Eigen::Index r0 = pairs[p][0] * kTile, r1 = std::min(n, r0 + kTile);
+    const Eigen::Index c0 = pairs[p][1] * kTile, c1 = std::min(n, c0 + kTile);
+    const bool diagonal = r0 == c0;
+    for (int m = 0; m < nodes.classes; ++m) {
+      RankinePart* forward = impl.tile(p, 0, m);
+      RankinePart* backward = impl.tile(p, 1, m);
+      for (Eigen::Index b = c0; b < c1; ++b) {
+        const auto bu = static_cast<std::size_t>(b);
+        const Vec3 xb = group.reflect(nodes.point[bu], m);
+        for (Eigen::Index a = r0; a < r1; ++a) {
+          const auto au = static_cast<std::size_t>(a);
+          const Vec3 xa = group.reflect(nodes.point[au], m);
+          const Influence ab = assembler.rankine_entry(bu, xa, diagonal && m == 0 && a == b);
+          forward[(b - c0) * kTile + (a - r0)] = {ab.S.real(), ab.D.real()};
+          if (diagonal) continue;
+          const Influence ba = assembler.rankine_entry(au, xb, false);
+          backward[(a - r0) * kTile + (b - c0)] = {ba.S.real(), ba.D.real()};
+        }
+      }
+    }
+  }
+}
+
+RankineInfluences::~RankineInfluences() = default;
+
+double RankineInfluences::memory_bytes(const BoundarySurface& surface, const SymmetryGroup& group) {
+  const Nodes nodes(surface, group, rankine_choice());
+  return static_cast<double>(tile_pairs(nodes.n).size()) *
+         static_cast<double>(Impl::tile_values(nodes.classes) * sizeof(RankinePart));
+}
 
 Eigen::Vector2cd deep_water_wave_centroid_rule(const Vec3& x, const Vec3& centroid, double area,
                                                const Eigen::Matrix3d& Q, const Vec3& n, double K) {
@@ -543,7 +654,7 @@ double influence_memory_bytes(const BoundarySurface& surface, const SymmetryGrou
 std::vector<ClassSystem> assemble_influence_matrices(const BoundarySurface& surface,
                                                      const SymmetryGroup& group,
                                                      const GreenFunctionChoice& green) {
-  return assemble(surface, group, green, nullptr);
+  return assemble(surface, group, green, nullptr, nullptr);
 }
 
 std::vector<ClassSystem> assemble_influence_matrices(
@@ -557,15 +668,32 @@ std::vector<ClassSystem> assemble_influence_matrices(
                     "multipliers have " << m.rows() << " rows for " << surface.body.count()
                                         << " body panels");
   }
-  return assemble(surface, group, green, &source_multipliers);
+  return assemble(surface, group, green, &source_multipliers, nullptr);
+}
+
+std::vector<ClassSystem> assemble_influence_matrices(
+    const BoundarySurface& surface, const SymmetryGroup& group, const GreenFunctionChoice& green,
+    const std::vector<Eigen::MatrixXd>& source_multipliers, const RankineInfluences& rankine) {
+  const RankineInfluences::Impl& impl = *rankine.impl_;
+  HYDROBEM_VERIFY(green.kind == GreenFunctionChoice::Kind::Wave,
+                  "the Rankine parts of a finite frequency's matrices used for a limit");
+  HYDROBEM_VERIFY(impl.surface == &surface && impl.classes == group.size(),
+                  "Rankine parts built for another surface or symmetry");
+  HYDROBEM_VERIFY(source_multipliers.size() == static_cast<std::size_t>(group.size()),
+                  source_multipliers.size() << " multiplier matrices for " << group.size()
+                                            << " symmetry classes");
+  return assemble(surface, group, green, &source_multipliers, &impl);
 }
 
 namespace {
 
 std::vector<ClassSystem> assemble(const BoundarySurface& surface, const SymmetryGroup& group,
                                   const GreenFunctionChoice& green,
-                                  const std::vector<Eigen::MatrixXd>* multipliers) {
+                                  const std::vector<Eigen::MatrixXd>* multipliers,
+                                  const RankineInfluences::Impl* rankine) {
   const Nodes nodes(surface, group, green);
+  HYDROBEM_VERIFY(!rankine || rankine->n == nodes.n, "Rankine parts of " << rankine->n
+                                                                          << " unknowns for " << nodes.n);
   const Eigen::Index nb = nodes.nb, n = nodes.n;
   const int classes = nodes.classes;
   const auto& chi = nodes.chi;
@@ -591,10 +719,7 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
   }
   const SourceTarget sources{multipliers, &partial};
   const InfluenceAssembler assembler(surface, green);
-  std::vector<std::array<Eigen::Index, 2>> tile_pairs;
-  for (Eigen::Index I = 0; I < tiles; ++I) {
-    for (Eigen::Index J = I; J < tiles; ++J) tile_pairs.push_back({I, J});
-  }
+  const std::vector<std::array<Eigen::Index, 2>> pairs = tile_pairs(n);
   const std::size_t tile_size = static_cast<std::size_t>(kTile * kTile);
 
 #pragma omp parallel
@@ -618,13 +743,21 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
       batch->count = 0;
     };
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t p = 0; p < tile_pairs.size(); ++p) {
-      const Eigen::Index r0 = tile_pairs[p][0] * kTile, r1 = std::min(n, r0 + kTile);
-      const Eigen::Index c0 = tile_pairs[p][1] * kTile, c1 = std::min(n, c0 + kTile);
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const Eigen::Index r0 = pairs[p][0] * kTile, r1 = std::min(n, r0 + kTile);
+      const Eigen::Index c0 = pairs[p][1] * kTile, c1 = std::min(n, c0 + kTile);
       const bool diagonal = r0 == c0;
       for (int m = 0; m < classes; ++m) {
         Influence* forward = forward_values + static_cast<std::size_t>(m) * tile_size;
         Influence* backward = backward_values + static_cast<std::size_t>(m) * tile_size;
+        // The entries' Rankine parts: kept from before, or computed here.
+        const RankinePart* kept_forward = rankine ? rankine->tile(p, 0, m) : nullptr;
+        const RankinePart* kept_backward = rankine ? rankine->tile(p, 1, m) : nullptr;
+        const auto rankine_part = [&](const RankinePart* kept, std::size_t local, std::size_t column,
+                                      const Vec3& x, bool self) {
+          if (!kept) return assembler.rankine_entry(column, x, self);
+          return Influence{Complex(kept[local].S, 0.0), Complex(kept[local].D, 0.0)};
+        };
         for (Eigen::Index b = c0; b < c1; ++b) {
           const auto bu = static_cast<std::size_t>(b);
           const Vec3 xb = group.reflect(point[bu], m);
@@ -632,27 +765,31 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
             const auto au = static_cast<std::size_t>(a);
             const Vec3 xa = group.reflect(point[au], m);
             // Row a, column b; and (off the diagonal tiles) row b, column a.
-            Influence& ab = forward[static_cast<std::size_t>((b - c0) * kTile + (a - r0))];
+            const auto local_ab = static_cast<std::size_t>((b - c0) * kTile + (a - r0));
+            Influence& ab = forward[local_ab];
             if (diagonal) {
-              ab = assembler.entry(bu, xa, m == 0 && a == b, nullptr);
+              const bool self = m == 0 && a == b;
+              ab = rankine_part(kept_forward, local_ab, bu, xa, self);
+              assembler.add_frequency_part(bu, xa, self, nullptr, ab);
               continue;
             }
-            Influence& ba = backward[static_cast<std::size_t>((a - r0) * kTile + (b - c0))];
+            const auto local_ba = static_cast<std::size_t>((a - r0) * kTile + (b - c0));
+            Influence& ba = backward[local_ba];
+            ab = rankine_part(kept_forward, local_ab, bu, xa, false);
+            ba = rankine_part(kept_backward, local_ba, au, xb, false);
             if (reciprocal[au] && reciprocal[bu] && assembler.uses_centroid_rule(bu, xa) &&
                 assembler.uses_centroid_rule(au, xb)) {
-              // entry(bu, xa, false, &terms) and entry(au, xb, false, &terms), their centroid
-              // rules deferred to the batch.
+              // The wave parts of entry(bu, xa, false, &terms) and entry(au, xb, false, &terms):
+              // their centroid rules deferred to the batch.
               if (batch->count + 2 > WaveCentroidBatch::kCapacity) flush();
               const green::WaveTerms terms = assembler.centroid_terms(bu, xa);
-              ab = assembler.entry_without_wave(bu, xa);
-              ba = assembler.entry_without_wave(au, xb);
               const int i = assembler.add_centroid_rule(bu, xa, terms, *batch);
               const int k = assembler.add_centroid_rule(au, xb, terms, *batch);
               batch_entry[static_cast<std::size_t>(i)] = &ab, batch_column[static_cast<std::size_t>(i)] = bu;
               batch_entry[static_cast<std::size_t>(k)] = &ba, batch_column[static_cast<std::size_t>(k)] = au;
             } else {
-              ab = assembler.entry(bu, xa, false, nullptr);
-              ba = assembler.entry(au, xb, false, nullptr);
+              assembler.add_frequency_part(bu, xa, false, nullptr, ab);
+              assembler.add_frequency_part(au, xb, false, nullptr, ba);
             }
           }
         }

@@ -83,6 +83,37 @@ std::vector<ClassSystem> assemble_influence_matrices(
     const BoundarySurface& surface, const SymmetryGroup& group, const GreenFunctionChoice& green,
     const std::vector<Eigen::MatrixXd>& source_multipliers);
 
+// The part of every entry of the matrices that does not depend on the frequency: the Rankine
+// potentials 1/r + 1/r' of the body columns and 2/r of the lid ones (real), at every image of
+// every collocation point, in the tiled assembly's own order. A sweep computes them once and
+// every frequency's assembly (Kind::Wave, deep or finite depth) adds only its wave parts: about a
+// fifth of a frequency's work on a 1,000-panel mesh (bench/RESULTS.md, issue 19). The matrices
+// are bit for bit those assembled without it. Holds a reference to `surface`, which must
+// outlive it; only that surface's assembly may use it. Multithreaded (OpenMP); thread-safe (const).
+class RankineInfluences {
+ public:
+  RankineInfluences(const BoundarySurface& surface, const SymmetryGroup& group);
+  ~RankineInfluences();
+  RankineInfluences(const RankineInfluences&) = delete;
+  RankineInfluences& operator=(const RankineInfluences&) = delete;
+  // What it holds for this surface and symmetry, before it is built (bytes).
+  static double memory_bytes(const BoundarySurface& surface, const SymmetryGroup& group);
+  struct Impl;  // the values, in panel/influence_matrices.cpp
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  friend std::vector<ClassSystem> assemble_influence_matrices(
+      const BoundarySurface&, const SymmetryGroup&, const GreenFunctionChoice&,
+      const std::vector<Eigen::MatrixXd>&, const RankineInfluences&);
+};
+
+// assemble_influence_matrices(surface, group, green, source_multipliers) with the Rankine parts
+// taken from `rankine` (built for this surface and group) instead of computed; green.kind must
+// be Kind::Wave.
+std::vector<ClassSystem> assemble_influence_matrices(
+    const BoundarySurface& surface, const SymmetryGroup& group, const GreenFunctionChoice& green,
+    const std::vector<Eigen::MatrixXd>& source_multipliers, const RankineInfluences& rankine);
+
 // The entries of every class's system and S at any rows x columns (a block of the matrices),
 // without assembling them: what a compressed operator samples. Nodes (rows and columns) number as
 // in ClassSystem: body panels, then lid panels (Kind::Wave only). The entries are those of
