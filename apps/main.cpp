@@ -1,5 +1,7 @@
 // hydrobem: the command-line program. Thin by design (DESIGN.md): it parses arguments, calls the
 // libraries and prints; no physics here. Each subcommand lives in its own apps/*_command.cpp.
+#include <malloc.h>
+
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -17,6 +19,13 @@ std::vector<CommandEntry>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace hydrobem::app;
+  // Each frequency allocates matrices of the same sizes as the one before (tens of MB on a
+  // 1,000-panel mesh). glibc would hand blocks that large to mmap and back to the system when
+  // freed, so that every frequency faults its matrices in again, 4 KiB at a time: 4 % of the wall
+  // time of a 968-panel sweep (bench/RESULTS.md, issue 19). Blocks up to 32 MiB (glibc's largest
+  // threshold) come from the heap instead, and up to 1 GiB freed at its top stays there.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"hydrobem: frequency-domain panel method (BEM) for floating bodies, its tables, "
                "and the time-domain tools that use them"};
   app.require_subcommand(1);

@@ -267,14 +267,16 @@ class InfluenceAssembler {
   //   closer, or K s larger: adaptive subdivision (integrate_adaptive; 1.7e-6 closer than s).
   enum class LidWaveRule { Centroid, Gauss, LidRow, Adaptive };
   static constexpr double kLidGaussWavenumberSize = 1.5;
+  static constexpr double kLidRowGaussDistance = 2.0;
   static constexpr int kLidGaussOrder = 3;
   LidWaveRule lid_wave_rule(std::size_t l, const Vec3& x) const {
     const double size = surface_.lid.size[l];
     const double d = (x - surface_.lid.multipole[l].centroid).norm();
     if (size < 0.5 * std::min(d, inv_K_)) return LidWaveRule::Centroid;
-    if (x.z() == 0.0 && size < kLidGaussWavenumberSize * inv_K_) return LidWaveRule::LidRow;
-    if (size < std::min(d, kLidGaussWavenumberSize * inv_K_)) return LidWaveRule::Gauss;
-    return LidWaveRule::Adaptive;
+    if (size >= kLidGaussWavenumberSize * inv_K_) return LidWaveRule::Adaptive;
+    const bool lid_row = x.z() == 0.0;
+    if (d > (lid_row ? kLidRowGaussDistance : 1.0) * size) return LidWaveRule::Gauss;
+    return lid_row ? LidWaveRule::LidRow : LidWaveRule::Adaptive;
   }
 
   static green::RankinePotentials to_potentials(const green::RankineIntegrals& r) {
@@ -558,7 +560,7 @@ struct RankineInfluences::Impl {
   const BoundarySurface* surface = nullptr;
   Eigen::Index n = 0;
   int classes = 0;
-  std::vector<RankinePart> values;
+  std::unique_ptr<RankinePart[]> values;  // every one written by the constructor
   static std::size_t tile_values(int classes) {
     return 2 * static_cast<std::size_t>(classes) * static_cast<std::size_t>(kTile * kTile);
   }
@@ -567,8 +569,8 @@ struct RankineInfluences::Impl {
     return p * tile_values(classes) +
            static_cast<std::size_t>(d * classes + m) * static_cast<std::size_t>(kTile * kTile);
   }
-  const RankinePart* tile(std::size_t p, int d, int m) const { return values.data() + offset(p, d, m); }
-  RankinePart* tile(std::size_t p, int d, int m) { return values.data() + offset(p, d, m); }
+  const RankinePart* tile(std::size_t p, int d, int m) const { return values.get() + offset(p, d, m); }
+  RankinePart* tile(std::size_t p, int d, int m) { return values.get() + offset(p, d, m); }
 };
 
 namespace {
@@ -600,7 +602,9 @@ RankineInfluences::RankineInfluences(const BoundarySurface& surface, const Symme
   impl.surface = &surface;
   impl.n = nodes.n;
   impl.classes = nodes.classes;
-  impl.values.resize(pairs.size() * Impl::tile_values(nodes.classes));
+  const std::size_t count = pairs.size() * Impl::tile_values(nodes.classes);
+  impl.values.reset(new RankinePart[count]);  // not zeroed: only the tiles' own entries are read
+  advise_huge_pages(impl.values.get(), count * sizeof(RankinePart));
   const Eigen::Index n = nodes.n;
   // The assembly's loop over the tile pairs (assemble), with the Rankine parts alone.
 #pragma omp parallel for schedule(dynamic, 1)

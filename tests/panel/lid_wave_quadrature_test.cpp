@@ -5,10 +5,12 @@
 // one, as the reference's) of a 968-panel hemisphere at three wave numbers. The system entry of a
 // lid column is K (2 S + W) (+ 4 pi on the diagonal; header of panel/influence_matrices.hpp), S
 // the exact Rankine integral and W = int G_wave dS. Each rule's largest error relative to the
-// entry is held to its measured level (x 1.2-1.5): the corrected centroid rule's 2.1e-4 (at
-// d = 2 s, as on the body: unchanged), the 3 x 3 Gauss rule's 2.6e-5 (body rows), a lid row's
-// rule (its log and distance terms exactly, the rest by 4 x 4 Gauss points) 1.6e-5, and the
-// adaptive rule's 1.7e-6 (body rows closer than a panel size). Where the adaptive rule used to
+// entry is held to its measured level (x 1.2-1.6): the corrected centroid rule's 2.1e-4 (at
+// d = 2 s, as on the body: unchanged), the 3 x 3 Gauss rule's 2.6e-5 on body rows beyond a panel
+// size and 3.1e-6 on lid rows beyond two (where the lid row's own rule took 4 x 4 points and the
+// log and distance terms: issue 19), a lid row's rule (its log and distance terms exactly, the
+// rest by 4 x 4 Gauss points) 1.6e-5 within two sizes, and the adaptive rule's 1.7e-6 (body rows
+// closer than a panel size). Where the adaptive rule used to
 // take the Gauss rules' pieces (4 to 60 points), its error there was up to 8.6e-5.
 #include <gtest/gtest.h>
 
@@ -45,17 +47,19 @@ TEST(LidWaveQuadrature, EveryLidColumnMatchesAReferenceRule) {
   green::PanelQuadratureOptions reference;
   reference.tolerance = 1e-12;
   reference.max_order = green::kMaxGaussOrder;
-  enum Rule { kCentroid, kGauss, kLidRow, kAdaptive };
-  constexpr std::array<double, 4> kBound = {3e-4, 4e-5, 2.5e-5, 3e-6};
-  constexpr std::array<const char*, 4> kName = {"centroid", "3 x 3 Gauss", "lid row", "adaptive"};
-  std::array<int, 4> count{};
+  enum Rule { kCentroid, kGauss, kLidRowGauss, kLidRow, kAdaptive };
+  constexpr std::array<double, 5> kBound = {3e-4, 4e-5, 5e-6, 2.5e-5, 3e-6};
+  constexpr std::array<const char*, 5> kName = {"centroid", "3 x 3 Gauss", "lid row's 3 x 3 Gauss",
+                                                "lid row", "adaptive"};
+  constexpr std::array<Rule, 5> kRules = {kCentroid, kGauss, kLidRowGauss, kLidRow, kAdaptive};
+  std::array<int, 5> count{};
   for (const double K : {0.1, 1.0, 2.55}) {  // omega = 1.0, 3.1, 5.0 rad/s
     GreenFunctionChoice green;
     green.K = K;
     const InfluenceEntries entries(surface, group, green);
     Eigen::MatrixXcd system;
     entries.block(rows, lid_columns, 0, 0, &system, nullptr);
-    std::array<double, 4> worst{};
+    std::array<double, 5> worst{};
     for (Eigen::Index l = 0; l < nl; ++l) {
       const auto lu = static_cast<std::size_t>(l);
       const green::FlatPanel& panel = surface.lid.flat[lu];
@@ -74,19 +78,22 @@ TEST(LidWaveQuadrature, EveryLidColumnMatchesAReferenceRule) {
             reference);
         const std::complex<double> expected =
             K * (2.0 * green::rankine_potentials(panel, x).source + wave);
-        const Rule rule = size < 0.5 * std::min(d, 1.0 / K)  ? kCentroid
-                          : a >= nb && size < 1.5 / K          ? kLidRow
-                          : size < std::min(d, 1.5 / K)        ? kGauss
-                                                               : kAdaptive;
+        const bool lid_row = a >= nb;
+        const Rule rule = size < 0.5 * std::min(d, 1.0 / K) ? kCentroid
+                          : size >= 1.5 / K                   ? kAdaptive
+                          : lid_row && d > 2.0 * size         ? kLidRowGauss
+                          : lid_row                           ? kLidRow
+                          : d > size                          ? kGauss
+                                                              : kAdaptive;
         worst[rule] = std::max(worst[rule], std::abs(system(a, l) - expected) / std::abs(expected));
         ++count[rule];
       }
     }
-    for (int rule : {kCentroid, kGauss, kLidRow, kAdaptive}) {
+    for (Rule rule : kRules) {
       EXPECT_LE(worst[rule], kBound[rule]) << kName[rule] << " rule, K = " << K;
     }
   }
-  for (int rule : {kCentroid, kGauss, kLidRow, kAdaptive}) EXPECT_GT(count[rule], 1000) << kName[rule];
+  for (Rule rule : kRules) EXPECT_GT(count[rule], 1000) << kName[rule];
 }
 
 }  // namespace
