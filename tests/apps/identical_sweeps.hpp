@@ -50,9 +50,13 @@ inline void expect_identical(const panel::SweepResult& a, const panel::SweepResu
     EXPECT_EQ(a.failed[f].reason, b.failed[f].reason);
   }
   ASSERT_EQ(a.added_mass_zero.has_value(), b.added_mass_zero.has_value());
-  if (a.added_mass_zero) EXPECT_TRUE(identical(*a.added_mass_zero, *b.added_mass_zero));
+  if (a.added_mass_zero) {
+    EXPECT_TRUE(identical(*a.added_mass_zero, *b.added_mass_zero));
+  }
   ASSERT_EQ(a.added_mass_infinite.has_value(), b.added_mass_infinite.has_value());
-  if (a.added_mass_infinite) EXPECT_TRUE(identical(*a.added_mass_infinite, *b.added_mass_infinite));
+  if (a.added_mass_infinite) {
+    EXPECT_TRUE(identical(*a.added_mass_infinite, *b.added_mass_infinite));
+  }
 }
 
 }  // namespace hydrobem::test
