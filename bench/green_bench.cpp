@@ -1,9 +1,11 @@
 // Nanoseconds per evaluation of the wave Green function and its gradient over the pairs of panel
 // centroids of a 2000-panel Wigley hull (L = 1 m, B = 0.1 m, T = 0.0625 m), at K L = 1, 10, 100.
 //   build-*/bench/green_bench --benchmark_filter=Deep
+// DeepWaterWaveTermsBatched: the same pairs by the batched kernel (green/deep_water_batch.hpp).
 // Results and the peers' figures: bench/RESULTS.md ("green: wave Green function", "green: deep
 // water after the speed work"). DeepWaterKernelByRegion times each region of green/deep_water.hpp
 // alone (4096 uniform random points in it).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -12,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include "green/deep_water.hpp"
+#include "green/deep_water_batch.hpp"
 #include "green/finite_depth.hpp"
 
 namespace {
@@ -64,6 +67,30 @@ void DeepWaterWaveTerms(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<long>(state.iterations() * p.R.size()));
 }
 BENCHMARK(DeepWaterWaveTerms)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// The same points through the batched kernel (green/deep_water_batch.hpp), batches of its
+// capacity, with the wave terms formed as deep_water_wave_terms forms them.
+void DeepWaterWaveTermsBatched(benchmark::State& state) {
+  const double K = static_cast<double>(state.range(0));
+  const Pairs p = hull_pairs(200);
+  deep_water_wave_terms(1.0, -1.0, K);
+  hydrobem::green::DeepWaterKernelBatch batch;
+  const double K2 = K * K;
+  for (auto _ : state) {
+    for (std::size_t first = 0; first < p.R.size(); first += batch.kCapacity) {
+      batch.count = 0;
+      const std::size_t end = std::min(p.R.size(), first + batch.kCapacity);
+      for (std::size_t i = first; i < end; ++i) batch.add(K * p.R[i], -K * p.v[i]);
+      hydrobem::green::evaluate(batch);
+      for (int i = 0; i < batch.count; ++i) {
+        const hydrobem::green::DeepWaterKernel k = batch.kernel(i);
+        benchmark::DoNotOptimize(hydrobem::green::WaveTerms{K * k.F, K2 * k.dF_dX, -K2 * k.dF_dY});
+      }
+    }
+  }
+  state.SetItemsProcessed(static_cast<long>(state.iterations() * p.R.size()));
+}
+BENCHMARK(DeepWaterWaveTermsBatched)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 
 // The same with the Cartesian gradient (points in, GreenValue out).
 void DeepWaterWavePart(benchmark::State& state) {

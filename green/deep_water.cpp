@@ -20,26 +20,7 @@ using std::numbers::pi;
 using namespace detail;  // the tables, their layout and constants
 using Tables = DeepWaterTables;
 
-// The tables fitted at build time (green/deep_water_tables.hpp), copied once into place.
-const Tables& tables() {
-  static const std::unique_ptr<const Tables> instance = [] {
-    auto t = std::make_unique<Tables>();
-    std::memcpy(static_cast<void*>(t.get()), deep_water_table_data.data(), sizeof(Tables));
-    return t;
-  }();
-  return *instance;
-}
-
-// {J0, J1}(X) for X < 24 (Derivatives false: J0 alone, J1 left 0).
-template <bool Derivatives = true>
-std::array<double, 2> bessel_j0_j1(const Tables& t, double X) {
-  const int piece = std::min(static_cast<int>(X), bessel_pieces - 1);
-  if constexpr (Derivatives) {
-    return t.bessel[piece](X);
-  } else {
-    return {t.bessel[piece].leading<1>(X)[0], 0.0};
-  }
-}
+const Tables& tables() { return deep_water_tables(); }
 
 // J_ν and Y_ν (ν = 0, 1) for x ≥ 24 by Hankel's asymptotic expansion (A&S 9.2.5, 9.2.6, 9.2.9,
 // 9.2.10): J = √(2/πx)(P cos χ − Q sin χ), Y = √(2/πx)(P sin χ + Q cos χ), χ = x − (ν/2 + 1/4)π,
@@ -185,6 +166,18 @@ DeepWaterKernel kernel(double X, double Y) {
 
 }  // namespace
 
+namespace detail {
+// The tables fitted at build time (green/deep_water_tables.hpp), copied once into place.
+const DeepWaterTables& deep_water_tables() {
+  static const std::unique_ptr<const DeepWaterTables> instance = [] {
+    auto t = std::make_unique<DeepWaterTables>();
+    std::memcpy(static_cast<void*>(t.get()), deep_water_table_data.data(), sizeof(DeepWaterTables));
+    return t;
+  }();
+  return *instance;
+}
+}  // namespace detail
+
 DeepWaterKernel deep_water_kernel(double X, double Y) { return kernel<true>(X, Y); }
 
 std::complex<double> deep_water_kernel_value(double X, double Y) { return kernel<false>(X, Y).F; }
@@ -200,10 +193,13 @@ std::complex<double> deep_water_wave_green(double R, double v, double K) {
   return K * deep_water_kernel_value(K * R, -K * v);
 }
 
-WaveTerms deep_water_wave_terms(double R, double v, double K) {
-  const DeepWaterKernel k = deep_water_kernel(K * R, -K * v);
+WaveTerms deep_water_wave_terms(const DeepWaterKernel& k, double K) {
   const double K2 = K * K;
   return {K * k.F, K2 * k.dF_dX, -K2 * k.dF_dY};
+}
+
+WaveTerms deep_water_wave_terms(double R, double v, double K) {
+  return deep_water_wave_terms(deep_water_kernel(K * R, -K * v), K);
 }
 
 GreenValue deep_water_wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K) {

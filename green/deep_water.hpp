@@ -60,6 +60,9 @@ struct DeepWaterKernel {
   std::complex<double> dF_dY;
 };
 DeepWaterKernel deep_water_kernel(double X, double Y);
+// The wave terms (G_wave, G_R, G_v) = (K F, K^2 F_X, -K^2 F_Y) of the kernel at (K R, -K v):
+// what deep_water_wave_terms returns, for a kernel evaluated elsewhere (green/deep_water_batch.hpp).
+WaveTerms deep_water_wave_terms(const DeepWaterKernel& kernel, double K);
 // deep_water_kernel(X, Y).F alone, the same bits.
 std::complex<double> deep_water_kernel_value(double X, double Y);
 

@@ -9,6 +9,7 @@
 // A process then loads them by one copy of about 290 kB instead of fitting them (issue 19); the
 // build refits them whenever the fit's code changes (the generator is rebuilt and rerun), and
 // tests/green/deep_water_tables_test.cpp refits them and compares every bit with the shipped ones.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -56,6 +57,20 @@ struct DeepWaterTables {
 static_assert(std::is_trivially_copyable_v<DeepWaterTables>);
 inline constexpr std::size_t deep_water_table_doubles = sizeof(DeepWaterTables) / sizeof(double);
 static_assert(deep_water_table_doubles * sizeof(double) == sizeof(DeepWaterTables));
+
+// The shipped tables, copied into place at the first call (thread-safe).
+const DeepWaterTables& deep_water_tables();
+
+// {J0, J1}(X) for 0 <= X < table_size from their series (Derivatives false: J0 alone, J1 left 0).
+template <bool Derivatives = true>
+inline std::array<double, 2> bessel_j0_j1(const DeepWaterTables& t, double X) {
+  const int piece = std::min(static_cast<int>(X), bessel_pieces - 1);
+  if constexpr (Derivatives) {
+    return t.bessel[piece](X);
+  } else {
+    return {t.bessel[piece].template leading<1>(X)[0], 0.0};
+  }
+}
 
 // The fit itself (slow: the generator and the test call it).
 std::unique_ptr<DeepWaterTables> fit_deep_water_tables();

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "green/deep_water.hpp"
+#include "green/deep_water_batch.hpp"
 #include "green/finite_depth.hpp"
 #include "green/finite_depth_limits.hpp"
 #include "green/panel_quadrature.hpp"
@@ -130,27 +131,29 @@ class InfluenceAssembler {
     return lid_wave_rule(b - nb, x) == LidWaveRule::Centroid;
   }
 
-  // The wave terms the centroid rule of column panel b samples at the field point x.
-  green::WaveTerms centroid_terms(std::size_t b, const Vec3& x) const {
+  // The kernel's point (X, Y) = (K R, -K v) of the wave terms the centroid rule of column panel
+  // b samples at the field point x (centroid_wave_terms: deep_water_wave_terms(R, v, K)).
+  std::array<double, 2> centroid_kernel_point(std::size_t b, const Vec3& x) const {
     const std::size_t nb = surface_.body.count();
     const PanelSet& set = b < nb ? surface_.body : surface_.lid;
-    return centroid_wave_terms(x, set.multipole[b < nb ? b : b - nb].centroid, green_.K);
+    const Vec3& centroid = set.multipole[b < nb ? b : b - nb].centroid;
+    const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
+    const double R = std::sqrt(px * px + py * py), v = std::min(x.z() + centroid.z(), 0.0);
+    return {green_.K * R, -green_.K * v};
   }
 
   // entry(b, x, false, &terms) in two parts, for a pair that uses_centroid_rule: its Rankine part
   // rankine_entry(b, x, false), and the centroid rule's inputs appended to `batch` (returns their
-  // index). Once the batch is evaluated, add_wave_part(b, batch, index, entry) gives entry() its
-  // bits.
-  int add_centroid_rule(std::size_t b, const Vec3& x, const green::WaveTerms& terms,
-                        WaveCentroidBatch& batch) const {
+  // index; the wave terms are set there later). Once the batch is evaluated,
+  // add_wave_part(b, batch, index, entry) gives entry() its bits.
+  int add_centroid_rule(std::size_t b, const Vec3& x, WaveCentroidBatch& batch) const {
     const std::size_t nb = surface_.body.count();
     if (b < nb) {
       const green::PanelMultipole& m = surface_.body.multipole[b];
-      return batch.add(terms, x, m.centroid, m.area, surface_.body.second_moment[b],
-                       surface_.body.normal[b]);
+      return batch.add(x, m.centroid, m.area, surface_.body.second_moment[b], surface_.body.normal[b]);
     }
     const green::PanelMultipole& m = surface_.lid.multipole[b - nb];
-    return batch.add(terms, x, m.centroid, m.area, surface_.lid.second_moment[b - nb], m.normal);
+    return batch.add(x, m.centroid, m.area, surface_.lid.second_moment[b - nb], m.normal);
   }
   void add_wave_part(std::size_t b, const WaveCentroidBatch& batch, int i, Influence& entry) const {
     entry.S += Complex(batch.S_re[i], batch.S_im[i]);
@@ -197,12 +200,6 @@ class InfluenceAssembler {
     // Off the panel the remainder's next term, -2K^2 R (from -pi H0(KR), Struve), is taken out
     // exactly too (green/planar_log_integral.hpp, planar_distance_integral): what is left, K^3
     // R^2 ln R at worst, is smooth enough for the 4 x 4 Gauss rule even on a neighbouring panel.
-    auto smooth_remainder = [&](const Vec3& xi) {
-      const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-      const double R = std::sqrt(dx * dx + dy * dy);
-      return green::deep_water_wave_green(R, 0.0, green_.K) +
-             2.0 * green_.K * (std::log(R) + green_.K * R);
-    };
     Complex wave;
     if (self && !finite_) {
       // The remainder by the Duffy rule: 4 points, 1 graded level reach 2e-8 relative against a
@@ -225,12 +222,19 @@ class InfluenceAssembler {
           break;
         }
         case LidWaveRule::Gauss:
-          wave = gauss_sum(surface_.lid.points(l, kLidGaussOrder), kLidGaussOrder, integrand);
+          // gauss_sum(points, kLidGaussOrder, integrand), its G_wave in one batch.
+          wave = wave_gauss_sum(surface_.lid.points(l, kLidGaussOrder), kLidGaussOrder, x, false,
+                                [](Complex G, double) { return G; });
           break;
         case LidWaveRule::LidRow: {
-          // The log and the distance exactly, the rest by 4 x 4 Gauss points.
+          // The log and the distance exactly, the rest by 4 x 4 Gauss points: gauss_sum(points,
+          // kMaxStoredOrder, smooth_remainder), its G_wave in one batch.
           const QuadraturePoint* points = surface_.lid.points(l, kMaxStoredOrder);
-          wave = gauss_sum(points, kMaxStoredOrder, smooth_remainder) -
+          const double K = green_.K;
+          wave = wave_gauss_sum(points, kMaxStoredOrder, x, true,
+                                [K](Complex G, double R) {
+                                  return G + 2.0 * K * (std::log(R) + K * R);
+                                }) -
                  2.0 * green_.K *
                      (green::planar_log_integral(panel, x) +
                       green_.K * green::planar_distance_integral(panel, x));
@@ -243,6 +247,32 @@ class InfluenceAssembler {
       }
     }
     return wave;
+  }
+
+  // gauss_sum(points, order, g) for g(xi) = f(G_wave(x, xi), R) in deep water, R the horizontal
+  // distance and G_wave = deep_water_wave_green(R, v, K) with v = min(z + zeta, 0), or v = 0 when
+  // `surface` (both points on z = 0): the same bits, the kernel evaluated at all the points in
+  // one batch (green/deep_water_batch.hpp).
+  template <class F>
+  Complex wave_gauss_sum(const QuadraturePoint* points, int order, const Vec3& x, bool surface,
+                         const F& f) const {
+    const double K = green_.K;
+    const int count = order * order;
+    green::DeepWaterKernelBatch batch;
+    std::array<double, kMaxStoredOrder * kMaxStoredOrder> R;
+    for (int k = 0; k < count; ++k) {
+      const Vec3& xi = points[k].point;
+      const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
+      R[static_cast<std::size_t>(k)] = std::sqrt(dx * dx + dy * dy);
+      const double v = surface ? 0.0 : std::min(x.z() + xi.z(), 0.0);
+      batch.add(K * R[static_cast<std::size_t>(k)], -K * v);
+    }
+    green::evaluate_values(batch);
+    Complex sum = points[0].weight * f(K * batch.F(0), R[0]);
+    for (int k = 1; k < count; ++k) {
+      sum += points[k].weight * f(K * batch.F(k), R[static_cast<std::size_t>(k)]);
+    }
+    return sum;
   }
 
   // The weighted sum of f over the order^2 points of a stored Gauss rule.
@@ -733,12 +763,22 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
     Influence* forward_values = values.data();
     Influence* backward_values = values.data() + static_cast<std::size_t>(classes) * tile_size;
     std::vector<Complex> scratch(static_cast<std::size_t>(kTile * max_multipliers));
-    // The centroid rules of one tile column's reciprocal pairs, evaluated together (SIMD), and
-    // the entries they complete (panel/wave_centroid_batch.hpp).
+    // The centroid rules of one tile's reciprocal pairs, evaluated together (SIMD), and the
+    // entries they complete (panel/wave_centroid_batch.hpp); their wave terms, one kernel point
+    // per pair for its entries 2 p and 2 p + 1, likewise (green/deep_water_batch.hpp).
     auto batch = std::make_unique<WaveCentroidBatch>();
+    auto kernels = std::make_unique<green::DeepWaterKernelBatch>();
+    static_assert(WaveCentroidBatch::kCapacity == 2 * green::DeepWaterKernelBatch::kCapacity);
     std::array<Influence*, WaveCentroidBatch::kCapacity> batch_entry{};
     std::array<std::size_t, WaveCentroidBatch::kCapacity> batch_column{};
     const auto flush = [&] {
+      green::evaluate(*kernels);
+      for (int p = 0; p < kernels->count; ++p) {
+        const green::WaveTerms terms = green::deep_water_wave_terms(kernels->kernel(p), green.K);
+        batch->set_terms(2 * p, terms);
+        batch->set_terms(2 * p + 1, terms);
+      }
+      kernels->count = 0;
       evaluate(*batch, green.K);
       for (int i = 0; i < batch->count; ++i) {
         assembler.add_wave_part(batch_column[static_cast<std::size_t>(i)], *batch, i,
@@ -786,9 +826,10 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
               // The wave parts of entry(bu, xa, false, &terms) and entry(au, xb, false, &terms):
               // their centroid rules deferred to the batch.
               if (batch->count + 2 > WaveCentroidBatch::kCapacity) flush();
-              const green::WaveTerms terms = assembler.centroid_terms(bu, xa);
-              const int i = assembler.add_centroid_rule(bu, xa, terms, *batch);
-              const int k = assembler.add_centroid_rule(au, xb, terms, *batch);
+              const auto [X, Y] = assembler.centroid_kernel_point(bu, xa);
+              kernels->add(X, Y);
+              const int i = assembler.add_centroid_rule(bu, xa, *batch);
+              const int k = assembler.add_centroid_rule(au, xb, *batch);
               batch_entry[static_cast<std::size_t>(i)] = &ab, batch_column[static_cast<std::size_t>(i)] = bu;
               batch_entry[static_cast<std::size_t>(k)] = &ba, batch_column[static_cast<std::size_t>(k)] = au;
             } else {

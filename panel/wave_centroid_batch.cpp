@@ -75,10 +75,21 @@ inline Lane lane(Cx g, Cx g_R, Cx g_v, double px, double py, double v, double ar
 int WaveCentroidBatch::add(const green::WaveTerms& t, const Eigen::Vector3d& x,
                            const Eigen::Vector3d& centroid, double panel_area,
                            const Eigen::Matrix3d& Q, const Eigen::Vector3d& normal) {
-  const int i = count++;
+  const int i = add(x, centroid, panel_area, Q, normal);
+  set_terms(i, t);
+  return i;
+}
+
+void WaveCentroidBatch::set_terms(int i, const green::WaveTerms& t) {
   G_re[i] = t.G.real(), G_im[i] = t.G.imag();
   G_R_re[i] = t.dG_dR.real(), G_R_im[i] = t.dG_dR.imag();
   G_v_re[i] = t.dG_dv.real(), G_v_im[i] = t.dG_dv.imag();
+}
+
+int WaveCentroidBatch::add(const Eigen::Vector3d& x, const Eigen::Vector3d& centroid,
+                           double panel_area, const Eigen::Matrix3d& Q,
+                           const Eigen::Vector3d& normal) {
+  const int i = count++;
   px[i] = centroid.x() - x.x(), py[i] = centroid.y() - x.y();
   v[i] = std::min(x.z() + centroid.z(), 0.0);
   area[i] = panel_area;

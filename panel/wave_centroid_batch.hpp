@@ -13,7 +13,8 @@
 namespace hydrobem::panel {
 
 struct WaveCentroidBatch {
-  static constexpr int kCapacity = 64;
+  // Two entries (a pair and its reciprocal) per point of a full green::DeepWaterKernelBatch.
+  static constexpr int kCapacity = 256;
   int count = 0;
   // Inputs per pair: the wave terms at (field point x, area centroid c) (G, G_R, G_v), the
   // horizontal offset c - x, v = min(z + zeta, 0), the panel's area, its second moment Q about c
@@ -31,6 +32,10 @@ struct WaveCentroidBatch {
   // Appends a pair (count < kCapacity); returns its index.
   int add(const green::WaveTerms& t, const Eigen::Vector3d& x, const Eigen::Vector3d& centroid,
           double area, const Eigen::Matrix3d& Q, const Eigen::Vector3d& normal);
+  // The same without its wave terms, which set_terms(index, t) gives before the evaluation.
+  int add(const Eigen::Vector3d& x, const Eigen::Vector3d& centroid, double area,
+          const Eigen::Matrix3d& Q, const Eigen::Vector3d& normal);
+  void set_terms(int i, const green::WaveTerms& t);
 };
 
 // Fills the outputs of the batch's pairs at wave number K (1/m).
