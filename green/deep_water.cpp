@@ -167,6 +167,14 @@ DeepWaterKernel kernel(double X, double Y) {
 }  // namespace
 
 namespace detail {
+template <bool Derivatives>
+std::array<double, 4> far_bessel_j_y(double X) {
+  const FarBessel b = X < far_bessel_size ? far_bessel<Derivatives>(tables(), X) : far_bessel(X);
+  return {b.J0, b.J1, b.Y0, b.Y1};
+}
+template std::array<double, 4> far_bessel_j_y<true>(double);
+template std::array<double, 4> far_bessel_j_y<false>(double);
+
 // The tables fitted at build time (green/deep_water_tables.hpp), copied once into place.
 const DeepWaterTables& deep_water_tables() {
   static const std::unique_ptr<const DeepWaterTables> instance = [] {

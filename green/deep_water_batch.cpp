@@ -16,6 +16,7 @@ using std::numbers::pi;
 using namespace detail;
 using NearSeries = ChebyshevSeries2D<near_terms, near_terms, 2>;
 using MiddleSeries = ChebyshevSeries2D<middle_terms, middle_terms, 2>;
+using FarSeries = ChebyshevSeries2D<far_terms, far_terms, 2>;
 
 // One series at n points (x[i], y[i]): out0[i] (and out1[i] when G = 2) = series.leading<G>(x[i],
 // y[i]). The loop runs in SIMD lanes with the coefficients shared; each lane's sums are the
@@ -48,12 +49,22 @@ HYDROBEM_SIMD_CLONES void middle_series_value(const MiddleSeries& s, const doubl
                                               const double* y, int n, double* out0) {
   series_at_points<1>(s, x, y, n, out0, nullptr);
 }
+HYDROBEM_SIMD_CLONES void far_series(const FarSeries& s, const double* x, const double* y, int n,
+                                     double* out0, double* out1) {
+  series_at_points<2>(s, x, y, n, out0, out1);
+}
+HYDROBEM_SIMD_CLONES void far_series_value(const FarSeries& s, const double* x, const double* y,
+                                           int n, double* out0) {
+  series_at_points<1>(s, x, y, n, out0, nullptr);
+}
 #undef HYDROBEM_SIMD_CLONES
 
 // The pieces a point's series lies in: near_pieces x near_mu_pieces of the near field, then the
-// squares x squares of the middle; kScalar for the points the scalar kernel takes.
+// squares x squares of the middle, then far_t_pieces x far_mu_pieces of the far field; kScalar for
+// the points the scalar kernel takes (rho = 0).
 constexpr int kNearKeys = near_pieces * near_mu_pieces;
-constexpr int kKeys = kNearKeys + squares * squares;
+constexpr int kFarKeys = kNearKeys + squares * squares;
+constexpr int kKeys = kFarKeys + far_t_pieces * far_mu_pieces;
 constexpr int kScalar = -1;
 
 template <bool Derivatives>
@@ -62,15 +73,16 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
   const DeepWaterTables& t = deep_water_tables();
   const int n = b.count;
   // Per point (index i): what the scalar regions compute before their series.
-  alignas(64) double rho[cap], decay[cap], J0[cap], J1[cap], log_rho[cap], inv_rho[cap], mu[cap];
+  alignas(64) double rho[cap], decay[cap], J0[cap], J1[cap], Y0[cap], Y1[cap], log_rho[cap],
+      inv_rho[cap], mu[cap], far_t[cap];
   std::array<int, cap> key;
   std::array<int, kKeys + 1> start{};
   for (int i = 0; i < n; ++i) {
     const double X = b.X[i], Y = b.Y[i];
     rho[i] = std::sqrt(X * X + Y * Y);
     const bool far = X >= table_size || Y >= table_size;
-    const bool near = X < near_size && Y < near_size;
-    if (far || (near && rho[i] == 0.0)) {
+    const bool near = !far && X < near_size && Y < near_size;
+    if (near && rho[i] == 0.0) {
       key[i] = kScalar;
       const DeepWaterKernel k = Derivatives ? deep_water_kernel(X, Y)
                                             : DeepWaterKernel{deep_water_kernel_value(X, Y), {}, {}};
@@ -79,6 +91,24 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
         b.F_X_re[i] = k.dF_dX.real(), b.F_X_im[i] = k.dF_dX.imag();
         b.F_Y_re[i] = k.dF_dY.real(), b.F_Y_im[i] = k.dF_dY.imag();
       }
+      continue;
+    }
+    if (far) {  // green/deep_water.cpp far_field, before its series
+      inv_rho[i] = 1.0 / rho[i];
+      far_t[i] = table_size * inv_rho[i];
+      mu[i] = Y * inv_rho[i];
+      const int radial = std::min(static_cast<int>(far_t[i] * far_t_pieces), far_t_pieces - 1);
+      const int angular = std::min(static_cast<int>(mu[i] * far_mu_pieces), far_mu_pieces - 1);
+      key[i] = kFarKeys + radial * far_mu_pieces + angular;
+      decay[i] = std::exp(-Y);
+      if (X >= table_size) {
+        const auto [j0, j1, y0, y1] = far_bessel_j_y<Derivatives>(X);
+        J0[i] = j0, J1[i] = j1, Y0[i] = y0, Y1[i] = y1;
+      } else {
+        const auto [j0, j1] = bessel_j0_j1<Derivatives>(t, X);
+        J0[i] = j0, J1[i] = j1;
+      }
+      ++start[static_cast<std::size_t>(key[i]) + 1];
       continue;
     }
     decay[i] = std::exp(-Y);
@@ -107,9 +137,9 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
     if (key[i] == kScalar) continue;
     const int s = next[static_cast<std::size_t>(key[i])]++;
     order[s] = i;
-    const bool near = key[i] < kNearKeys;
-    u[s] = near ? rho[i] : b.X[i];
-    w[s] = near ? mu[i] : b.Y[i];
+    const bool middle = key[i] >= kNearKeys && key[i] < kFarKeys;
+    u[s] = middle ? b.X[i] : key[i] < kNearKeys ? rho[i] : far_t[i];
+    w[s] = middle ? b.Y[i] : mu[i];
   }
   for (int k = 0; k < kKeys; ++k) {
     const int s0 = start[k], m = start[k + 1] - s0;
@@ -118,10 +148,14 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
       const NearSeries& series = t.near[k];
       if constexpr (Derivatives) near_series(series, u + s0, w + s0, m, S + s0, S_X + s0);
       else near_series_value(series, u + s0, w + s0, m, S + s0);
-    } else {
+    } else if (k < kFarKeys) {
       const MiddleSeries& series = t.middle[k - kNearKeys];
       if constexpr (Derivatives) middle_series(series, u + s0, w + s0, m, S + s0, S_X + s0);
       else middle_series_value(series, u + s0, w + s0, m, S + s0);
+    } else {
+      const FarSeries& series = t.far[k - kFarKeys];
+      if constexpr (Derivatives) far_series(series, u + s0, w + s0, m, S + s0, S_X + s0);
+      else far_series_value(series, u + s0, w + s0, m, S + s0);
     }
   }
   // The regions' formulas (green/deep_water.cpp near_field, middle_field), as written there.
@@ -129,7 +163,23 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
     const int i = order[s];
     const double X = b.X[i], Y = b.Y[i];
     std::complex<double> F, F_X;
-    if (key[i] < kNearKeys) {
+    if (key[i] >= kFarKeys) {
+      // Re F = N - 2 pi e^{-Y} Y0(X) (Y0 left out for X < 24: Y >= 24 there).
+      const double g = S[s], h = Derivatives ? S_X[s] : 0.0;
+      const double N = -2.0 * g * inv_rho[i];
+      const double N_X = 2.0 * X * h * inv_rho[i] * inv_rho[i] * inv_rho[i];
+      if (X >= table_size) {
+        F = {N - 2.0 * pi * decay[i] * Y0[i], -2.0 * pi * decay[i] * J0[i]};
+        F_X = {N_X + 2.0 * pi * decay[i] * Y1[i], 2.0 * pi * decay[i] * J1[i]};
+      } else {
+        F = {N, -2.0 * pi * decay[i] * J0[i]};
+        F_X = {N_X, 2.0 * pi * decay[i] * J1[i]};
+      }
+      if constexpr (Derivatives) {
+        const std::complex<double> F_Y = -F - 2.0 * inv_rho[i];
+        b.F_Y_re[i] = F_Y.real(), b.F_Y_im[i] = F_Y.imag();
+      }
+    } else if (key[i] < kNearKeys) {
       const double decay_J0 = decay[i] * J0[i];
       F = {S[s] - 2.0 * decay_J0 * log_rho[i], -2.0 * pi * decay_J0};
       if constexpr (Derivatives) {

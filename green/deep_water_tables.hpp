@@ -72,6 +72,11 @@ inline std::array<double, 2> bessel_j0_j1(const DeepWaterTables& t, double X) {
   }
 }
 
+// {J0, J1, Y0, Y1}(X) for X >= table_size as the far field takes them: their series up to
+// far_bessel_size, Hankel's expansion beyond (green/deep_water.cpp; Derivatives false: Y1 left 0).
+template <bool Derivatives>
+std::array<double, 4> far_bessel_j_y(double X);
+
 // The fit itself (slow: the generator and the test call it).
 std::unique_ptr<DeepWaterTables> fit_deep_water_tables();
 
