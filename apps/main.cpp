@@ -19,13 +19,17 @@ std::vector<CommandEntry>& command_registry() {
 
 int main(int argc, char** argv) {
   using namespace hydrobem::app;
+#ifdef __GLIBC__
   // Each frequency allocates matrices of the same sizes as the one before (tens of MB on a
-  // 1,000-panel mesh). glibc would hand blocks that large to mmap and back to the system when
-  // freed, so that every frequency faults its matrices in again, 4 KiB at a time: 4 % of the wall
-  // time of a 968-panel sweep (bench/RESULTS.md, issue 19). Blocks up to 32 MiB (glibc's largest
-  // threshold) come from the heap instead, and up to 1 GiB freed at its top stays there.
+  // 1,000-panel mesh). glibc hands blocks that large to mmap, or, once its dynamic threshold has
+  // risen, to a heap it trims after each free, so that every frequency faults its matrices in
+  // again, 4 KiB at a time: 4-9 % of the wall time of a 968-panel sweep (bench/RESULTS.md,
+  // issue 19). Blocks up to 32 MiB (glibc's largest threshold) come from the heap, and up to 1 GiB
+  // freed at its top stays there. Either setting alone turns the dynamic threshold off, so both.
+  // A process policy, hence here and not in the libraries.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   CLI::App app{"hydrobem: frequency-domain panel method (BEM) for floating bodies, its tables, "
                "and the time-domain tools that use them"};
   app.require_subcommand(1);

@@ -75,7 +75,6 @@ void DeepWaterWaveTermsBatched(benchmark::State& state) {
   const Pairs p = hull_pairs(200);
   deep_water_wave_terms(1.0, -1.0, K);
   hydrobem::green::DeepWaterKernelBatch batch;
-  const double K2 = K * K;
   for (auto _ : state) {
     for (std::size_t first = 0; first < p.R.size(); first += batch.kCapacity) {
       batch.count = 0;
@@ -84,7 +83,7 @@ void DeepWaterWaveTermsBatched(benchmark::State& state) {
       hydrobem::green::evaluate(batch);
       for (int i = 0; i < batch.count; ++i) {
         const hydrobem::green::DeepWaterKernel k = batch.kernel(i);
-        benchmark::DoNotOptimize(hydrobem::green::WaveTerms{K * k.F, K2 * k.dF_dX, -K2 * k.dF_dY});
+        benchmark::DoNotOptimize(hydrobem::green::deep_water_wave_terms(k, K));
       }
     }
   }

@@ -21,8 +21,9 @@ add_custom_command(OUTPUT ${table_data}
 
 hydrobem_add_library(green SOURCES ${sources} ${table_data} $<TARGET_OBJECTS:hydrobem_green_fit>
                      DEPS hydrobem::core Eigen3::Eigen)
-# The batched kernel's loops vectorise only when sqrt need not set errno and its lanes may compute
-# both sides of a selection; no FMA contraction in its AVX2 / AVX-512 clones, so that every lane
-# has the scalar kernel's bits (green/deep_water_batch.hpp).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/deep_water_batch.cpp
-                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+# No FMA contraction in the kernel, scalar and batched (the batch's AVX2 / AVX-512 clones, a
+# -march=native build): every lane of the batch must have the scalar kernel's bits
+# (green/deep_water_batch.hpp), and GCC contracts by default in C++.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/deep_water.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/deep_water_batch.cpp
+                            PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

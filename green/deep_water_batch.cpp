@@ -158,7 +158,10 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
       else far_series_value(series, u + s0, w + s0, m, S + s0);
     }
   }
-  // The regions' formulas (green/deep_water.cpp near_field, middle_field), as written there.
+  // The regions' formulas (green/deep_water.cpp near_field, middle_field, far_field), written as
+  // there rather than shared: sharing them through a per-point structure, inlined in both files,
+  // made the scalar kernel 25 % slower (measured, 24 Dec 2026); tests/green/deep_water_batch_test.cpp
+  // holds the two to the same bits.
   for (int s = 0; s < start[kKeys]; ++s) {
     const int i = order[s];
     const double X = b.X[i], Y = b.Y[i];

@@ -9,8 +9,8 @@
 // one binary runs everywhere), the coefficients shared by the lanes. Every lane does the scalar
 // kernel's operations in the same order, without FMA contraction (-ffp-contract=off for
 // deep_water_batch.cpp, green/CMakeLists.txt) and with the same exp and log, so each result has
-// deep_water_kernel's (or deep_water_kernel_value's) bits on every machine. Points of the far
-// field (X >= 24 or Y >= 24) and at rho = 0 take the scalar kernel itself.
+// deep_water_kernel's (or deep_water_kernel_value's) bits on every machine. The point rho = 0
+// takes the scalar kernel itself (its value there is -inf).
 #include <complex>
 
 #include "green/deep_water.hpp"
@@ -26,7 +26,6 @@ struct DeepWaterKernelBatch {
   alignas(64) double F_re[kCapacity], F_im[kCapacity], F_X_re[kCapacity], F_X_im[kCapacity],
       F_Y_re[kCapacity], F_Y_im[kCapacity];
 
-  bool full() const { return count == kCapacity; }
   // Appends a point (count < kCapacity); returns its index.
   int add(double x, double y) {
     X[count] = x, Y[count] = y;

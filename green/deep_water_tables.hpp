@@ -58,7 +58,8 @@ static_assert(std::is_trivially_copyable_v<DeepWaterTables>);
 inline constexpr std::size_t deep_water_table_doubles = sizeof(DeepWaterTables) / sizeof(double);
 static_assert(deep_water_table_doubles * sizeof(double) == sizeof(DeepWaterTables));
 
-// The shipped tables, copied into place at the first call (thread-safe).
+// The shipped tables, copied into place at the first call (thread-safe; defined, like
+// far_bessel_j_y below, in green/deep_water.cpp, which the batched kernel shares them with).
 const DeepWaterTables& deep_water_tables();
 
 // {J0, J1}(X) for 0 <= X < table_size from their series (Derivatives false: J0 alone, J1 left 0).

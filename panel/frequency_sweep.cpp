@@ -124,11 +124,16 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
   const bool one_thread_each = single_threaded_systems(surface, options);
   const int concurrent = concurrent_frequencies(surface, options, static_cast<std::size_t>(unit_count));
   const OneBlasThread blas_threads(one_thread_each);
-  // Built on all the threads before the first step: the limits do not use it.
-  const std::unique_ptr<const RankineInfluences> rankine =
-      keeps_rankine_parts(surface, options, frequencies, concurrent)
-          ? std::make_unique<const RankineInfluences>(surface, SymmetryGroup(surface.symmetry))
-          : nullptr;
+  // Built on all the threads before the first step (the limits do not use it); without the
+  // memory for it the frequencies compute their Rankine parts themselves.
+  std::unique_ptr<const RankineInfluences> rankine;
+  if (keeps_rankine_parts(surface, options, frequencies, concurrent)) {
+    try {
+      rankine = std::make_unique<const RankineInfluences>(surface, SymmetryGroup(surface.symmetry));
+    } catch (const std::bad_alloc&) {
+      rankine.reset();
+    }
+  }
   std::vector<Outcome> outcomes(total);
   std::atomic<bool> stop{false};  // an error that ends the sweep: start no further step
   // schedule(dynamic, 1) hands the units out in request order, so those started when a

@@ -38,12 +38,18 @@ struct Influence {
   Complex D{0.0, 0.0};
 };
 
-// (G_wave, G_R, G_v) at the field point x and the area centroid c of a panel, as the centroid rule
-// samples them: R = |x - c| horizontally, v = min(z + zeta, 0).
-green::WaveTerms centroid_wave_terms(const Vec3& x, const Vec3& centroid, double K) {
+// The deep-water kernel's point (X, Y) = (K R, -K v) at the field point x and the area centroid c
+// of a panel, as the centroid rule samples it: R = |x - c| horizontally, v = min(z + zeta, 0).
+std::array<double, 2> centroid_kernel_point(const Vec3& x, const Vec3& centroid, double K) {
   const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
-  return green::deep_water_wave_terms(std::sqrt(px * px + py * py),
-                                      std::min(x.z() + centroid.z(), 0.0), K);
+  const double R = std::sqrt(px * px + py * py), v = std::min(x.z() + centroid.z(), 0.0);
+  return {K * R, -K * v};
+}
+
+// (G_wave, G_R, G_v) there: deep_water_wave_terms(R, v, K).
+green::WaveTerms centroid_wave_terms(const Vec3& x, const Vec3& centroid, double K) {
+  const auto [X, Y] = centroid_kernel_point(x, centroid, K);
+  return green::deep_water_wave_terms(green::deep_water_kernel(X, Y), K);
 }
 
 // The influence of one column panel (body or lid) at one field point: the entry of the matrices
@@ -136,10 +142,7 @@ class InfluenceAssembler {
   std::array<double, 2> centroid_kernel_point(std::size_t b, const Vec3& x) const {
     const std::size_t nb = surface_.body.count();
     const PanelSet& set = b < nb ? surface_.body : surface_.lid;
-    const Vec3& centroid = set.multipole[b < nb ? b : b - nb].centroid;
-    const double px = centroid.x() - x.x(), py = centroid.y() - x.y();
-    const double R = std::sqrt(px * px + py * py), v = std::min(x.z() + centroid.z(), 0.0);
-    return {green_.K * R, -green_.K * v};
+    return panel::centroid_kernel_point(x, set.multipole[b < nb ? b : b - nb].centroid, green_.K);
   }
 
   // entry(b, x, false, &terms) in two parts, for a pair that uses_centroid_rule: its Rankine part
@@ -197,9 +200,6 @@ class InfluenceAssembler {
       const double R = std::sqrt(dx * dx + dy * dy);
       return green::deep_water_wave_green(R, 0.0, green_.K) + 2.0 * green_.K * std::log(R);
     };
-    // Off the panel the remainder's next term, -2K^2 R (from -pi H0(KR), Struve), is taken out
-    // exactly too (green/planar_log_integral.hpp, planar_distance_integral): what is left, K^3
-    // R^2 ln R at worst, is smooth enough for the 4 x 4 Gauss rule even on a neighbouring panel.
     Complex wave;
     if (self && !finite_) {
       // The remainder by the Duffy rule: 4 points, 1 graded level reach 2e-8 relative against a
@@ -227,8 +227,10 @@ class InfluenceAssembler {
                                 [](Complex G, double) { return G; });
           break;
         case LidWaveRule::LidRow: {
-          // The log and the distance exactly, the rest by 4 x 4 Gauss points: gauss_sum(points,
-          // kMaxStoredOrder, smooth_remainder), its G_wave in one batch.
+          // Off the panel the remainder's next term, -2K^2 R (from -pi H0(KR), Struve), is taken
+          // out exactly too (green/planar_log_integral.hpp, planar_distance_integral): what is
+          // left, G_wave + 2K (ln R + K R), K^3 R^2 ln R at worst, is smooth enough for the 4 x 4
+          // Gauss rule even on a neighbouring panel (its G_wave in one batch: wave_gauss_sum).
           const QuadraturePoint* points = surface_.lid.points(l, kMaxStoredOrder);
           const double K = green_.K;
           wave = wave_gauss_sum(points, kMaxStoredOrder, x, true,
@@ -257,6 +259,7 @@ class InfluenceAssembler {
   Complex wave_gauss_sum(const QuadraturePoint* points, int order, const Vec3& x, bool surface,
                          const F& f) const {
     const double K = green_.K;
+    HYDROBEM_VERIFY(order <= kMaxStoredOrder, "a " << order << " x " << order << " rule");
     const int count = order * order;
     green::DeepWaterKernelBatch batch;
     std::array<double, kMaxStoredOrder * kMaxStoredOrder> R;
@@ -290,8 +293,9 @@ class InfluenceAssembler {
   // lid_wave_quadrature_test.cpp):
   //   d > 2 s and K s < 0.5: the corrected centroid rule, as a body panel's (2.1e-4 at worst, at
   //     d = 2 s: the largest of the four);
-  //   a lid row (x on z = 0 too) with K s < kLidGaussWavenumberSize: the log and distance terms
-  //     exactly, the rest by 4 x 4 Gauss points (1.6e-5);
+  //   a lid row (x on z = 0 too) with K s < kLidGaussWavenumberSize: beyond kLidRowGaussDistance
+  //     sizes the 3 x 3 Gauss rule (3.1e-6; the log there is smooth), closer the log and distance
+  //     terms exactly and the rest by 4 x 4 Gauss points (1.6e-5);
   //   a body row with d > s and K s < kLidGaussWavenumberSize: the 3 x 3 Gauss rule (2.6e-5;
   //     the adaptive rule took 4 to 30 points there, for up to 8.6e-5);
   //   closer, or K s larger: adaptive subdivision (integrate_adaptive; 1.7e-6 closer than s).
@@ -588,9 +592,10 @@ struct RankinePart {
 // a diagonal tile's second direction unused).
 struct RankineInfluences::Impl {
   const BoundarySurface* surface = nullptr;
+  meshes::Symmetry symmetry;  // of the group the images were built with
   Eigen::Index n = 0;
   int classes = 0;
-  std::unique_ptr<RankinePart[]> values;  // every one written by the constructor
+  std::unique_ptr<RankinePart[]> values;  // the entries of the tiles, written by the constructor
   static std::size_t tile_values(int classes) {
     return 2 * static_cast<std::size_t>(classes) * static_cast<std::size_t>(kTile * kTile);
   }
@@ -630,6 +635,7 @@ RankineInfluences::RankineInfluences(const BoundarySurface& surface, const Symme
   const auto pairs = tile_pairs(nodes.n);
   Impl& impl = *impl_;
   impl.surface = &surface;
+  impl.symmetry = group.symmetry();
   impl.n = nodes.n;
   impl.classes = nodes.classes;
   const std::size_t count = pairs.size() * Impl::tile_values(nodes.classes);
@@ -711,7 +717,8 @@ std::vector<ClassSystem> assemble_influence_matrices(
   const RankineInfluences::Impl& impl = *rankine.impl_;
   HYDROBEM_VERIFY(green.kind == GreenFunctionChoice::Kind::Wave,
                   "the Rankine parts of a finite frequency's matrices used for a limit");
-  HYDROBEM_VERIFY(impl.surface == &surface && impl.classes == group.size(),
+  HYDROBEM_VERIFY(impl.surface == &surface && impl.symmetry.x_plane == group.symmetry().x_plane &&
+                      impl.symmetry.y_plane == group.symmetry().y_plane,
                   "Rankine parts built for another surface or symmetry");
   HYDROBEM_VERIFY(source_multipliers.size() == static_cast<std::size_t>(group.size()),
                   source_multipliers.size() << " multiplier matrices for " << group.size()
@@ -772,6 +779,8 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
     std::array<Influence*, WaveCentroidBatch::kCapacity> batch_entry{};
     std::array<std::size_t, WaveCentroidBatch::kCapacity> batch_column{};
     const auto flush = [&] {
+      HYDROBEM_VERIFY(batch->count == 2 * kernels->count,
+                      batch->count << " centroid rules for " << kernels->count << " kernel points");
       green::evaluate(*kernels);
       for (int p = 0; p < kernels->count; ++p) {
         const green::WaveTerms terms = green::deep_water_wave_terms(kernels->kernel(p), green.K);

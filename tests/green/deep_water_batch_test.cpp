@@ -20,7 +20,8 @@ bool same_bits(std::complex<double> a, std::complex<double> b) {
 
 // Uniform points over [0, 30]^2 (near, middle and far regions), points exactly on the pieces'
 // edges (X, Y at multiples of 1/2 up to 26; the near field's rho pieces are sqrt(2)/2 long),
-// the free surface, the axis, the origin, and a few far out.
+// the free surface (Y = 0 and Y = -0, as -K v gives for v = 0), the axis, the origin, and points
+// beyond X = 128 (Hankel's expansion) and Y = 24.
 std::vector<std::pair<double, double>> sample() {
   std::vector<std::pair<double, double>> points;
   std::mt19937 random(20261224);
@@ -28,6 +29,9 @@ std::vector<std::pair<double, double>> sample() {
   for (int i = 0; i < 3000; ++i) points.emplace_back(coordinate(random), coordinate(random));
   for (int i = 0; i < 3000; ++i) points.emplace_back(small(random), small(random));
   for (int i = 0; i < 500; ++i) points.emplace_back(small(random), 0.0);
+  for (int i = 0; i < 500; ++i) points.emplace_back(coordinate(random), -0.0);
+  for (int i = 0; i < 300; ++i) points.emplace_back(100.0 + 10.0 * coordinate(random), 0.1 * coordinate(random));
+  for (int i = 0; i < 300; ++i) points.emplace_back(coordinate(random), 24.0 + coordinate(random));
   for (int i = 0; i < 500; ++i) points.emplace_back(0.0, coordinate(random));
   for (int a = 0; a <= 52; ++a)
     for (int c = 0; c <= 52; ++c) points.emplace_back(0.5 * a, 0.5 * c);
@@ -38,7 +42,13 @@ std::vector<std::pair<double, double>> sample() {
   return points;
 }
 
+// The SIMD clone run is the one this machine's CPU selects (GCC target_clones): recorded with the
+// test, so that a run on an AVX2-only or a baseline machine shows which one it checked.
 TEST(DeepWaterKernelBatch, GivesTheScalarKernelsBitsAtEveryPointWhateverTheBatch) {
+  __builtin_cpu_init();
+  RecordProperty("clone", __builtin_cpu_supports("avx512f") ? "avx512f"
+                          : __builtin_cpu_supports("avx2") ? "avx2"
+                                                           : "default");
   const std::vector<std::pair<double, double>> points = sample();
   std::mt19937 random(7);
   for (const int size : {DeepWaterKernelBatch::kCapacity, 37, 1}) {

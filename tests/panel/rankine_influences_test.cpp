@@ -1,7 +1,7 @@
 // The Rankine parts kept for a sweep (panel/influence_matrices.hpp, RankineInfluences) must give
 // every frequency's matrices bit for bit as the assembly computes them itself, in deep and in
-// finite depth, with symmetry classes and lid columns; they are refused for another surface or a
-// limit; and a sweep keeps them only when it has two frequencies or more on the dense LU and the
+// finite depth, with symmetry classes and lid columns; they are refused for another surface, another
+// symmetry or a limit; and a sweep keeps them only when it has two frequencies or more on the dense LU and the
 // memory holds them (panel/frequency_sweep.hpp, keeps_rankine_parts).
 #include <gtest/gtest.h>
 
@@ -60,7 +60,7 @@ TEST(RankineInfluences, GiveEveryFrequencysMatricesBitForBitInDeepAndFiniteDepth
   }
 }
 
-TEST(RankineInfluences, AreRefusedForAnotherSurfaceAndForTheLimits) {
+TEST(RankineInfluences, AreRefusedForAnotherSurfaceOrSymmetryAndForTheLimits) {
   const BoundarySurface surface = half_hull(), other = half_hull();
   const SymmetryGroup group(surface.symmetry);
   const std::vector<Eigen::MatrixXd> multipliers(2, surface.mode_normal.leftCols(1));
@@ -68,6 +68,13 @@ TEST(RankineInfluences, AreRefusedForAnotherSurfaceAndForTheLimits) {
   GreenFunctionChoice green;
   green.K = 0.4;
   EXPECT_THROW(assemble_influence_matrices(other, group, green, multipliers, rankine),
+               Error);
+  // The same number of images, mirrored about the other plane.
+  meshes::Symmetry about_x;
+  about_x.x_plane = true;
+  const SymmetryGroup other_group(about_x);
+  ASSERT_EQ(other_group.size(), group.size());
+  EXPECT_THROW(assemble_influence_matrices(surface, other_group, green, multipliers, rankine),
                Error);
   green.kind = GreenFunctionChoice::Kind::ZeroFrequency;
   EXPECT_THROW(assemble_influence_matrices(surface, group, green, multipliers, rankine),
