@@ -32,30 +32,26 @@ inline void series_at_points(const Series& series, const double* x, const double
   }
 }
 
+// series_at_points with both series values (out1 given) or the first alone (out1 null): one
+// function per series kind, its loop cloned for AVX-512, AVX2 and the baseline.
 #define HYDROBEM_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default"), flatten))
+template <class Series>
+inline void series_values(const Series& s, const double* x, const double* y, int n, double* out0,
+                          double* out1) {
+  if (out1) series_at_points<2>(s, x, y, n, out0, out1);
+  else series_at_points<1>(s, x, y, n, out0, nullptr);
+}
 HYDROBEM_SIMD_CLONES void near_series(const NearSeries& s, const double* x, const double* y, int n,
                                       double* out0, double* out1) {
-  series_at_points<2>(s, x, y, n, out0, out1);
-}
-HYDROBEM_SIMD_CLONES void near_series_value(const NearSeries& s, const double* x, const double* y,
-                                            int n, double* out0) {
-  series_at_points<1>(s, x, y, n, out0, nullptr);
+  series_values(s, x, y, n, out0, out1);
 }
 HYDROBEM_SIMD_CLONES void middle_series(const MiddleSeries& s, const double* x, const double* y,
                                         int n, double* out0, double* out1) {
-  series_at_points<2>(s, x, y, n, out0, out1);
-}
-HYDROBEM_SIMD_CLONES void middle_series_value(const MiddleSeries& s, const double* x,
-                                              const double* y, int n, double* out0) {
-  series_at_points<1>(s, x, y, n, out0, nullptr);
+  series_values(s, x, y, n, out0, out1);
 }
 HYDROBEM_SIMD_CLONES void far_series(const FarSeries& s, const double* x, const double* y, int n,
                                      double* out0, double* out1) {
-  series_at_points<2>(s, x, y, n, out0, out1);
-}
-HYDROBEM_SIMD_CLONES void far_series_value(const FarSeries& s, const double* x, const double* y,
-                                           int n, double* out0) {
-  series_at_points<1>(s, x, y, n, out0, nullptr);
+  series_values(s, x, y, n, out0, out1);
 }
 #undef HYDROBEM_SIMD_CLONES
 
@@ -141,22 +137,14 @@ void evaluate_batch(DeepWaterKernelBatch& b) {
     u[s] = middle ? b.X[i] : key[i] < kNearKeys ? rho[i] : far_t[i];
     w[s] = middle ? b.Y[i] : mu[i];
   }
+  double* const second = Derivatives ? S_X : nullptr;  // the series' second value, when wanted
   for (int k = 0; k < kKeys; ++k) {
     const int s0 = start[k], m = start[k + 1] - s0;
     if (m == 0) continue;
-    if (k < kNearKeys) {
-      const NearSeries& series = t.near[k];
-      if constexpr (Derivatives) near_series(series, u + s0, w + s0, m, S + s0, S_X + s0);
-      else near_series_value(series, u + s0, w + s0, m, S + s0);
-    } else if (k < kFarKeys) {
-      const MiddleSeries& series = t.middle[k - kNearKeys];
-      if constexpr (Derivatives) middle_series(series, u + s0, w + s0, m, S + s0, S_X + s0);
-      else middle_series_value(series, u + s0, w + s0, m, S + s0);
-    } else {
-      const FarSeries& series = t.far[k - kFarKeys];
-      if constexpr (Derivatives) far_series(series, u + s0, w + s0, m, S + s0, S_X + s0);
-      else far_series_value(series, u + s0, w + s0, m, S + s0);
-    }
+    double* const out1 = second ? second + s0 : nullptr;
+    if (k < kNearKeys) near_series(t.near[k], u + s0, w + s0, m, S + s0, out1);
+    else if (k < kFarKeys) middle_series(t.middle[k - kNearKeys], u + s0, w + s0, m, S + s0, out1);
+    else far_series(t.far[k - kFarKeys], u + s0, w + s0, m, S + s0, out1);
   }
   // The regions' formulas (green/deep_water.cpp near_field, middle_field, far_field), written as
   // there rather than shared: sharing them through a per-point structure, inlined in both files,

@@ -84,11 +84,9 @@ class InfluenceAssembler {
   }
 
   // Influence of column panel b at the field point x (self = x is panel b's own centroid).
-  // `terms`, when given, are the wave terms at (x, area centroid of b) and b takes the deep-water
-  // centroid rule there (uses_centroid_rule).
-  Influence entry(std::size_t b, const Vec3& x, bool self, const green::WaveTerms* terms) const {
+  Influence entry(std::size_t b, const Vec3& x, bool self) const {
     Influence e = rankine_entry(b, x, self);
-    add_frequency_part(b, x, self, terms, e);
+    add_frequency_part(b, x, self, e);
     return e;
   }
 
@@ -114,13 +112,12 @@ class InfluenceAssembler {
 
   // The rest of entry(), added to its Rankine part `e`: the wave part at a finite frequency, the
   // sea-bed terms of a finite-depth limit.
-  void add_frequency_part(std::size_t b, const Vec3& x, bool self, const green::WaveTerms* terms,
-                          Influence& e) const {
+  void add_frequency_part(std::size_t b, const Vec3& x, bool self, Influence& e) const {
     const std::size_t nb = surface_.body.count();
     if (b < nb) {
-      add_body_frequency_part(b, x, terms, e);
+      add_body_frequency_part(b, x, e);
     } else if (green_.kind == GreenFunctionChoice::Kind::Wave) {
-      e.S += lid_wave_part(b - nb, x, self, terms);
+      e.S += lid_wave_part(b - nb, x, self);
     }
   }
 
@@ -145,7 +142,7 @@ class InfluenceAssembler {
     return panel::centroid_kernel_point(x, set.multipole[b < nb ? b : b - nb].centroid, green_.K);
   }
 
-  // entry(b, x, false, &terms) in two parts, for a pair that uses_centroid_rule: its Rankine part
+  // entry(b, x, false) in two parts, for a pair that uses_centroid_rule: its Rankine part
   // rankine_entry(b, x, false), and the centroid rule's inputs appended to `batch` (returns their
   // index; the wave terms are set there later). Once the batch is evaluated,
   // add_wave_part(b, batch, index, entry) gives entry() its bits.
@@ -166,12 +163,11 @@ class InfluenceAssembler {
  private:
   // The frequency's part of body panel j's influence at the field point x, added to its Rankine
   // part `e`: the wave part (Kind::Wave), or a finite-depth limit's sea-bed terms.
-  void add_body_frequency_part(std::size_t j, const Vec3& x, const green::WaveTerms* terms,
-                               Influence& e) const {
+  void add_body_frequency_part(std::size_t j, const Vec3& x, Influence& e) const {
     const double size = surface_.body.size[j];
     if (green_.kind == GreenFunctionChoice::Kind::Wave) {
       const Eigen::Vector2cd wave =
-          wave_part(j, surface_.body.corners[j], surface_.body.normal[j], size, x, terms);
+          wave_part(j, surface_.body.corners[j], surface_.body.normal[j], size, x);
       e.S += wave[0];
       e.D += wave[1];
     }
@@ -188,7 +184,7 @@ class InfluenceAssembler {
 
   // The wave part of int_{lid panel l} G(x, xi) dS with xi on z = 0 (its Rankine part, where
   // 1/r = 1/r', is rankine_entry's 2 S_rankine).
-  Complex lid_wave_part(std::size_t l, const Vec3& x, bool self, const green::WaveTerms* terms) const {
+  Complex lid_wave_part(std::size_t l, const Vec3& x, bool self) const {
     const green::FlatPanel& panel = surface_.lid.flat[l];
     const auto& corners = surface_.lid.corners[l];
     auto integrand = [&](const Vec3& xi) { return wave_green(x, xi); };
@@ -216,7 +212,7 @@ class InfluenceAssembler {
       switch (lid_wave_rule(l, x)) {
         case LidWaveRule::Centroid: {
           const green::PanelMultipole& m = surface_.lid.multipole[l];
-          const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
+          const green::WaveTerms t = centroid_wave_terms(x, m.centroid, green_.K);
           wave = wave_centroid_rule(t, x, m.centroid, m.area, surface_.lid.second_moment[l],
                                     m.normal, green_.K)[0];
           break;
@@ -411,7 +407,7 @@ class InfluenceAssembler {
   // panel is small seen from the image point, 2x2 and 3x3 Gauss closer, and adaptive subdivision
   // when the image point is within about a panel size.
   Eigen::Vector2cd wave_part(std::size_t j, const std::array<Vec3, 4>& corners, const Vec3& n,
-                             double size, const Vec3& x, const green::WaveTerms* terms) const {
+                             double size, const Vec3& x) const {
     auto integrand = [&](const Vec3& xi) { return wave_kernel(x, xi, n); };
     const Vec3 x_image = reflect_about_free_surface(x);
     // The wave part also oscillates with wavelength 2 pi / K: count that as a length scale.
@@ -419,7 +415,7 @@ class InfluenceAssembler {
     const double ratio = size / scale;
     if (!finite_ && ratio < 0.5) {
       const green::PanelMultipole& m = surface_.body.multipole[j];
-      const green::WaveTerms t = terms ? *terms : centroid_wave_terms(x, m.centroid, green_.K);
+      const green::WaveTerms t = centroid_wave_terms(x, m.centroid, green_.K);
       return wave_centroid_rule(t, x, m.centroid, m.area, surface_.body.second_moment[j], n,
                                 green_.K);
     }
@@ -823,7 +819,7 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
             if (diagonal) {
               const bool self = m == 0 && a == b;
               ab = rankine_part(kept_forward, local_ab, bu, xa, self);
-              assembler.add_frequency_part(bu, xa, self, nullptr, ab);
+              assembler.add_frequency_part(bu, xa, self, ab);
               continue;
             }
             const auto local_ba = static_cast<std::size_t>((a - r0) * kTile + (b - c0));
@@ -832,8 +828,8 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
             ba = rankine_part(kept_backward, local_ba, au, xb, false);
             if (reciprocal[au] && reciprocal[bu] && assembler.uses_centroid_rule(bu, xa) &&
                 assembler.uses_centroid_rule(au, xb)) {
-              // The wave parts of entry(bu, xa, false, &terms) and entry(au, xb, false, &terms):
-              // their centroid rules deferred to the batch.
+              // The wave parts of entry(bu, xa, false) and entry(au, xb, false), which share their
+              // wave terms: their centroid rules deferred to the batch.
               if (batch->count + 2 > WaveCentroidBatch::kCapacity) flush();
               const auto [X, Y] = assembler.centroid_kernel_point(bu, xa);
               kernels->add(X, Y);
@@ -842,8 +838,8 @@ std::vector<ClassSystem> assemble(const BoundarySurface& surface, const Symmetry
               batch_entry[static_cast<std::size_t>(i)] = &ab, batch_column[static_cast<std::size_t>(i)] = bu;
               batch_entry[static_cast<std::size_t>(k)] = &ba, batch_column[static_cast<std::size_t>(k)] = au;
             } else {
-              assembler.add_frequency_part(bu, xa, false, nullptr, ab);
-              assembler.add_frequency_part(au, xb, false, nullptr, ba);
+              assembler.add_frequency_part(bu, xa, false, ab);
+              assembler.add_frequency_part(au, xb, false, ba);
             }
           }
         }
@@ -933,7 +929,7 @@ void InfluenceEntries::block(std::span<const Eigen::Index> rows,
       const Vec3& x = nodes.point[static_cast<std::size_t>(a)];
       for (int m = 0; m < nodes.classes; ++m) {
         images[static_cast<std::size_t>(m)] = impl_->assembler.entry(
-            static_cast<std::size_t>(b), impl_->group.reflect(x, m), m == 0 && a == b, nullptr);
+            static_cast<std::size_t>(b), impl_->group.reflect(x, m), m == 0 && a == b);
       }
       for (int c = first_class; c <= last_class; ++c) {
         const ClassEntry e = class_entry(images.data(), 1, nodes.chi[static_cast<std::size_t>(c)],
