@@ -30,8 +30,7 @@ ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const Symme
     }
     report_.max_residual = 0.0;
   } else {
-    systems_ = rankine ? assemble_influence_matrices(surface, group, green, source_multipliers, *rankine)
-                       : assemble_influence_matrices(surface, group, green, source_multipliers);
+    systems_ = assemble(source_multipliers);
     report_.method = SolveMethod::Direct;
     const auto n = static_cast<double>(unknowns);
     report_.operator_memory_bytes =
@@ -41,13 +40,17 @@ ClassSystemSolver::ClassSystemSolver(const BoundarySurface& surface, const Symme
 
 void ClassSystemSolver::assemble_dense() {
   operators_.clear();  // the later classes' right-hand sides come from the dense assembly
-  systems_ = rankine_ ? assemble_influence_matrices(surface_, group_, green_, source_multipliers_,
-                                                    *rankine_)
-                     : assemble_influence_matrices(surface_, group_, green_, source_multipliers_);
+  systems_ = assemble(source_multipliers_);
   source_multipliers_.clear();
   const auto n = static_cast<double>(system_unknowns(surface_, green_));
   report_.operator_memory_bytes +=
       static_cast<double>(systems_.size()) * n * n * sizeof(std::complex<double>);
+}
+
+std::vector<ClassSystem> ClassSystemSolver::assemble(
+    const std::vector<Eigen::MatrixXd>& source_multipliers) const {
+  return rankine_ ? assemble_influence_matrices(surface_, group_, green_, source_multipliers, *rankine_)
+                  : assemble_influence_matrices(surface_, group_, green_, source_multipliers);
 }
 
 const Eigen::MatrixXcd& ClassSystemSolver::source_product(int cls) const {

@@ -63,6 +63,8 @@ class ClassSystemSolver {
  private:
   // The dense matrices of every class, for the direct method or Auto's fallback.
   void assemble_dense();
+  // The dense matrices with these multipliers, with the kept Rankine parts when given.
+  std::vector<ClassSystem> assemble(const std::vector<Eigen::MatrixXd>& source_multipliers) const;
 
   const BoundarySurface& surface_;
   const SymmetryGroup& group_;

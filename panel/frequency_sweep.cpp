@@ -130,8 +130,7 @@ SweepResult solve_sweep(const BoundarySurface& surface, const SweepRequest& requ
   if (keeps_rankine_parts(surface, options, frequencies, concurrent)) {
     try {
       rankine = std::make_unique<const RankineInfluences>(surface, SymmetryGroup(surface.symmetry));
-    } catch (const std::bad_alloc&) {
-      rankine.reset();
+    } catch (const std::bad_alloc&) {  // rankine stays empty
     }
   }
   std::vector<Outcome> outcomes(total);
